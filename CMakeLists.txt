@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(vtr VERSION 0.1.0 DESCRIPTION "Virtual test range for autonomous aerial refueling" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(VTR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VTR_WERROR "Treat warnings as errors" ON)
+option(VTR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VTR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+if(VTR_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(VTR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Bullet in double precision (Debian ships both builds; the float64 one keeps world positions exact).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(assimp REQUIRED)
+
+include(cmake/VtrTargets.cmake)
+
+add_subdirectory(sensors)      # vtr_frames (header-only flight types) + vtr_sensors
+add_subdirectory(perception)   # flight code
+add_subdirectory(controllers)  # flight code
+add_subdirectory(engine)
+add_subdirectory(models)
+add_subdirectory(apps)
+
+if(VTR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VTR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# The flight-code dependency rule of DESIGN.md: fail the configure step if it is ever broken.
+vtr_check_flight_code_dependencies(vtr_perception vtr_controllers)

@@ -1,0 +1,108 @@
+#include "apps/cli_commands.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "apps/scenario_source.h"
+#include "engine/input_error.h"
+#include "engine/runner.h"
+#include "engine/shipped_scenarios.h"
+
+namespace vtr {
+namespace {
+
+const char* const kRunFiles[] = {"summary.json", "scenario.resolved.yaml", "truth.csv",
+                                 "events.jsonl", "truth.csv.partial", "events.jsonl.partial"};
+
+std::string utc_stamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::ostringstream out;
+  out << std::put_time(&utc, "%Y%m%d-%H%M%S");
+  return out.str();
+}
+
+// Chooses the run directory; refuses to overwrite a finished run unless asked.
+std::string prepare_run_dir(const RunCommand& command, const std::string& scenario_name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (command.out_dir.empty()) {
+    const std::string base = "runs/" + scenario_name + "-" + utc_stamp();
+    std::string dir = base;
+    for (int i = 2; fs::exists(dir, ec); ++i) dir = base + "-" + std::to_string(i);
+    return dir;
+  }
+  const std::string dir = command.out_dir;
+  if (fs::exists(dir + "/summary.json", ec)) {
+    if (!command.overwrite) {
+      SourceLocation loc;
+      loc.file = dir;
+      throw InputError(loc, "--out", "already holds a finished run (summary.json); choose another "
+                                     "--out or pass --overwrite");
+    }
+    for (const char* file : kRunFiles) fs::remove(dir + "/" + file, ec);
+  }
+  return dir;
+}
+
+void print_progress(std::int64_t step, std::int64_t total) {
+  const int width = 40;
+  const int filled = static_cast<int>(width * step / std::max<std::int64_t>(1, total));
+  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+            << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
+            << (100 * step / std::max<std::int64_t>(1, total)) << "%" << std::flush;
+  if (step >= total) std::cerr << '\n';
+}
+
+}  // namespace
+
+int run_command(const RunCommand& command, const std::atomic<bool>& stop) {
+  const Extensions extensions = builtin_extensions();
+  ScenarioOverrides overrides;
+  overrides.set = command.set;
+  overrides.seed = command.seed;
+  const Scenario scenario = load_named_scenario(command.scenario, overrides, extensions);
+  RunOptions options;
+  options.run_dir = prepare_run_dir(command, scenario.name);
+  options.stop = &stop;
+  if (isatty(STDERR_FILENO)) options.progress = print_progress;
+  const RunSummary summary = run_scenario(scenario, extensions, options);
+  std::cerr << "vtr: " << scenario.name << ": " << summary.outcome << ", " << summary.steps
+            << " steps, " << summary.sim_time_s << " s simulated in " << std::setprecision(3)
+            << summary.wall_time_s << " s";
+  if (!summary.message.empty()) std::cerr << ": " << summary.message;
+  std::cerr << '\n';
+  std::cout << options.run_dir << std::endl;
+  return exit_code_for(summary);
+}
+
+int validate_command(const std::string& scenario_argument, const std::vector<std::string>& set) {
+  const Extensions extensions = builtin_extensions();
+  ScenarioOverrides overrides;
+  overrides.set = set;
+  const Scenario scenario = load_named_scenario(scenario_argument, overrides, extensions);
+  std::cout << scenario_argument << ": ok (" << scenario.entities.size() << " entities, "
+            << scenario.sensors.size() << " sensors, " << scenario.pipelines.size()
+            << " pipelines, " << scenario.step_count() << " steps)" << std::endl;
+  return 0;
+}
+
+int scenarios_command() {
+  std::size_t width = 0;
+  for (const auto& s : shipped_scenarios()) width = std::max(width, std::string(s.name).size());
+  for (const auto& s : shipped_scenarios()) {
+    const bool is_default = std::string(s.name) == default_scenario_name();
+    std::cout << std::left << std::setw(static_cast<int>(width) + 2) << s.name
+              << shipped_scenario_summary(s) << (is_default ? " [default]" : "") << '\n';
+  }
+  return 0;
+}
+
+}  // namespace vtr

@@ -1,0 +1,61 @@
+// `vtr`: the command-line front end of the virtual test range.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+
+#include "apps/cli_commands.h"
+#include "engine/input_error.h"
+#include "engine/recorder.h"
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM; read between physics steps
+
+extern "C" void request_stop(int) { g_stop_requested.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vtr - physics-based virtual test range for autonomous aerial refueling"};
+  app.set_version_flag("--version", std::string("vtr ") + vtr::vtr_version());
+  app.require_subcommand(1);
+
+  vtr::RunCommand run;
+  CLI::App* run_app = app.add_subcommand("run", "Run a scenario headless and record it");
+  run_app->add_option("scenario", run.scenario,
+                      "Scenario YAML file or shipped scenario name (default: the built-in default)");
+  run_app->add_option("--out", run.out_dir, "Run directory (default: runs/NAME-UTCTIME)");
+  run_app->add_option("--seed", run.seed, "Root random seed (overrides the scenario's seed)");
+  run_app->add_option("--set", run.set, "Override a value: --set sensors.lidar.fov_deg=9 (repeatable)");
+  run_app->add_flag("--overwrite", run.overwrite, "Replace a finished run in --out");
+
+  std::string validate_file;
+  std::vector<std::string> validate_set;
+  CLI::App* validate_app = app.add_subcommand("validate", "Parse and validate a scenario only");
+  validate_app->add_option("scenario", validate_file, "Scenario YAML file or shipped name")->required();
+  validate_app->add_option("--set", validate_set, "Override a value before validating (repeatable)");
+
+  CLI::App* scenarios_app = app.add_subcommand("scenarios", "List the shipped scenarios");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    if (*run_app) return vtr::run_command(run, g_stop_requested);
+    if (*validate_app) return vtr::validate_command(validate_file, validate_set);
+    if (*scenarios_app) return vtr::scenarios_command();
+  } catch (const vtr::InputError& e) {
+    std::cerr << "vtr: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vtr: failure: " << e.what() << std::endl;
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,39 @@
+file(GLOB VTR_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+list(SORT VTR_SCENARIO_FILES)
+set(VTR_DEFAULT_SCENARIO "falling_bodies" CACHE STRING "Scenario that `vtr run` runs without arguments")
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc)
+string(REPLACE ";" "|" scenario_file_arg "${VTR_SCENARIO_FILES}")
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded} -DDEFAULT=${VTR_DEFAULT_SCENARIO}
+          -DFILES=${scenario_file_arg} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
+  DEPENDS ${VTR_SCENARIO_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
+  COMMENT "Embedding shipped scenarios"
+  VERBATIM)
+
+vtr_library(vtr_engine
+  atomic_file.cc
+  collision_shape.cc
+  config_node.cc
+  did_you_mean.cc
+  entity_loader.cc
+  input_error.cc
+  mesh_loader.cc
+  motion.cc
+  number_format.cc
+  overrides.cc
+  random_stream.cc
+  recorder.cc
+  rotation.cc
+  runner.cc
+  scenario.cc
+  scenario_loader.cc
+  scenario_writer.cc
+  shipped_scenarios.cc
+  spawn.cc
+  world.cc
+  ${embedded})
+target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vtr_engine
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
+  PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

@@ -1,0 +1,69 @@
+// Registries of the built-in model, sensor and pipeline types that scenarios refer to by name.
+// The engine owns the registries; models/, sensors/ and later folders register into them, so the
+// engine never depends on them (DESIGN.md layering).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/config_node.h"
+#include "engine/scenario.h"
+
+namespace vtr {
+
+class World;
+
+/// A built-in `model:` type.
+struct ModelType {
+  std::string name;         ///< the YAML `model:` value
+  std::string description;  ///< one line for `vtr scenarios` / error messages
+  /// Validates the entity's `params` mapping (reject unknown keys!) against the scenario loaded
+  /// so far (materials are known) and returns the params with every default filled in.
+  std::function<YAML::Node(const ConfigNode& params, const Scenario& scenario)> resolve_params;
+  /// Adds the model's bodies (named "ENTITY/PART"), constraints and force callbacks.
+  std::function<void(const EntitySpec& entity, const Scenario& scenario, World& world)> build;
+};
+
+/// A `sensors[]` or `pipelines[]` type.
+struct ComponentType {
+  std::string name;         ///< the YAML `type:` value
+  std::string description;  ///< one line
+  /// Validates the whole list item (name and type are already read) against the scenario loaded
+  /// so far (entities and sensors before it are known); returns every other key, resolved.
+  std::function<YAML::Node(const ConfigNode& item, const Scenario& scenario)> resolve;
+};
+
+/// Name -> type table with "did you mean" lookups.
+template <class T>
+class TypeRegistry {
+ public:
+  /// Adds a type. Precondition: the name is new.
+  void add(T type) { types_.emplace(type.name, std::move(type)); }
+  /// The type with this name, or nullptr.
+  const T* find(const std::string& name) const {
+    const auto it = types_.find(name);
+    return it == types_.end() ? nullptr : &it->second;
+  }
+  /// All names, sorted.
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& [name, type] : types_) out.push_back(name);
+    return out;
+  }
+
+ private:
+  std::map<std::string, T> types_;
+};
+
+/// Every extension point a scenario can name.
+struct Extensions {
+  TypeRegistry<ModelType> models;
+  TypeRegistry<ComponentType> sensors;
+  TypeRegistry<ComponentType> pipelines;
+};
+
+}  // namespace vtr

@@ -1,0 +1,30 @@
+// The one triangle-mesh type shared by physics collision shapes and the renderer.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vtr {
+
+/// Indexed triangle mesh in the body frame (x forward, y left, z up), metres.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> positions_m;            ///< vertex positions, metres
+  std::vector<std::array<std::uint32_t, 3>> triangles; ///< counter-clockwise vertex indices
+
+  /// Axis-aligned bounds of the vertices; both zero for an empty mesh.
+  Eigen::Vector3f bounds_min() const;
+  Eigen::Vector3f bounds_max() const;
+};
+
+/// Loads a mesh file: .gltf/.glb through tinygltf, anything else (OBJ, STL, PLY, DAE, ...) through
+/// assimp. glTF's +Y-up, +Z-front axes are turned into vtr's x-forward, z-up body axes
+/// (x = glTF z, y = glTF x, z = glTF y); other formats are taken as already z-up.
+/// `scale` multiplies each axis after that. Throws InputError (file, no line) when the file is
+/// missing, unreadable, malformed or holds no triangles; key_path names the YAML key that asked.
+TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
+                            const std::string& key_path);
+
+}  // namespace vtr

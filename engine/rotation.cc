@@ -1,0 +1,22 @@
+#include "engine/rotation.h"
+
+namespace vtr {
+
+Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()));
+}
+
+Eigen::Quaterniond quaternion_from_rpy_deg(const Eigen::Vector3d& rpy_deg) {
+  return quaternion_from_rpy(rpy_deg * deg_to_rad(1.0));
+}
+
+Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_deg) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = quaternion_from_rpy_deg(rpy_deg).toRotationMatrix();
+  X.translation() = xyz_m;
+  return X;
+}
+
+}  // namespace vtr

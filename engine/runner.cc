@@ -1,0 +1,109 @@
+#include "engine/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/input_error.h"
+#include "engine/number_format.h"
+#include "engine/spawn.h"
+#include "engine/world.h"
+
+namespace vtr {
+namespace {
+
+std::string format_vector(const Eigen::Vector3d& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+// Throws RunFailure when a moving body holds NaN/Inf or has left the world bounds.
+void check_world_health(const World& world, const WorldSpec& bounds) {
+  for (std::size_t i = 0; i < world.body_count(); ++i) {
+    if (world.body_kind(i) == BodyKind::kStatic) continue;
+    const BodyState s = world.state(i);
+    const bool finite = s.p_WB_m.allFinite() && s.q_WB.coeffs().allFinite() &&
+                        s.v_WB_mps.allFinite() && s.w_WB_radps.allFinite();
+    if (!finite) {
+      throw RunFailure("body '" + world.body_name(i) + "' has a non-finite state (NaN/Inf) at t = " +
+                       format_number(world.time_s()) + " s: physics blew up");
+    }
+    const bool inside = (s.p_WB_m.array() >= bounds.bounds_min_m.array()).all() &&
+                        (s.p_WB_m.array() <= bounds.bounds_max_m.array()).all();
+    if (!inside) {
+      throw RunFailure("body '" + world.body_name(i) + "' left the world bounds at t = " +
+                       format_number(world.time_s()) + " s: position " + format_vector(s.p_WB_m) +
+                       " m, bounds " + format_vector(bounds.bounds_min_m) + " .. " +
+                       format_vector(bounds.bounds_max_m));
+    }
+  }
+}
+
+nlohmann::json world_metrics(const World& world) {
+  double max_speed = 0.0;
+  int dynamic = 0;
+  for (std::size_t i = 0; i < world.body_count(); ++i) {
+    if (world.body_kind(i) != BodyKind::kDynamic) continue;
+    ++dynamic;
+    max_speed = std::max(max_speed, world.state(i).v_WB_mps.norm());
+  }
+  return {{"bodies", world.body_count()},
+          {"dynamic_bodies", dynamic},
+          {"final_max_speed_mps", max_speed}};
+}
+
+}  // namespace
+
+int exit_code_for(const RunSummary& summary) {
+  if (summary.outcome == "ok") return 0;
+  if (summary.outcome == "interrupted") return 130;
+  return 1;
+}
+
+RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
+                        const RunOptions& options) {
+  std::filesystem::create_directories(options.run_dir);
+  const auto wall_start = std::chrono::steady_clock::now();
+  World world(scenario.physics);
+  spawn_entities(scenario, extensions, world);
+  RunRecorder recorder(options.run_dir, scenario, world);
+  recorder.record_event(0.0, "run_start",
+                        {{"scenario", scenario.name}, {"seed", scenario.seed},
+                         {"steps", scenario.step_count()}, {"bodies", world.body_count()}});
+
+  RunSummary summary;
+  const std::int64_t total = scenario.step_count();
+  const std::int64_t stride = scenario.truth_stride_steps();
+  const std::int64_t progress_every = std::max<std::int64_t>(1, total / 100);
+  try {
+    check_world_health(world, scenario.world);
+    recorder.record_truth(world);
+    while (world.step_index() < total) {
+      if (options.stop != nullptr && options.stop->load()) {
+        summary.outcome = "interrupted";
+        summary.message = "stopped by a signal at t = " + format_number(world.time_s()) + " s";
+        break;
+      }
+      world.step();
+      check_world_health(world, scenario.world);
+      if (world.step_index() % stride == 0) recorder.record_truth(world);
+      if (options.progress && world.step_index() % progress_every == 0) {
+        options.progress(world.step_index(), total);
+      }
+    }
+  } catch (const RunFailure& failure) {
+    summary.outcome = "error";
+    summary.message = failure.what();
+    recorder.record_event(world.time_s(), "error", {{"message", summary.message}});
+  }
+  summary.steps = world.step_index();
+  summary.sim_time_s = world.time_s();
+  summary.metrics = world_metrics(world);
+  recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  recorder.finish(summary);
+  return summary;
+}
+
+}  // namespace vtr

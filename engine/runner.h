@@ -1,0 +1,30 @@
+// One headless run of a scenario: world, fixed-step loop, health checks, recording.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "engine/extensions.h"
+#include "engine/recorder.h"
+#include "engine/scenario.h"
+
+namespace vtr {
+
+/// How to run.
+struct RunOptions {
+  std::string run_dir;                       ///< created if missing; must not hold a finished run
+  const std::atomic<bool>* stop = nullptr;   ///< set (e.g. by SIGINT) to end the run early
+  std::function<void(std::int64_t step, std::int64_t total)> progress;  ///< optional, every ~1 %
+};
+
+/// Runs the scenario to its end, to a runtime failure (outcome "error") or to a stop request
+/// (outcome "interrupted"). Every file written is complete and readable in all three cases.
+/// Throws std::runtime_error only for I/O failures of the run directory.
+RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
+                        const RunOptions& options);
+
+/// Exit code for a summary: 0 ok, 1 error, 130 interrupted.
+int exit_code_for(const RunSummary& summary);
+
+}  // namespace vtr

@@ -1,0 +1,202 @@
+#include "engine/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/did_you_mean.h"
+#include "engine/entity_loader.h"
+#include "engine/overrides.h"
+
+namespace vtr {
+namespace {
+
+void check_unit_interval(const ConfigNode& node, const std::string& key, double value) {
+  node.check(value >= 0.0 && value <= 1.0, key, "must be within [0, 1], got " + std::to_string(value));
+}
+
+MaterialSpec load_material(const ConfigNode& node, const MaterialSpec& base) {
+  node.expect_map();
+  MaterialSpec m;
+  m.reflectivity = node.get<double>("reflectivity", base.reflectivity);
+  check_unit_interval(node, "reflectivity", m.reflectivity);
+  m.retroreflective = node.get<bool>("retroreflective", base.retroreflective);
+  m.color_rgb = node.get<Eigen::Vector3d>("color_rgb", base.color_rgb);
+  node.check(m.color_rgb.minCoeff() >= 0.0 && m.color_rgb.maxCoeff() <= 1.0, "color_rgb",
+             "each colour component must be within [0, 1]");
+  m.emissivity = node.get<double>("emissivity", base.emissivity);
+  check_unit_interval(node, "emissivity", m.emissivity);
+  m.temperature_k = node.get<double>("temperature_k", base.temperature_k);
+  node.check(m.temperature_k > 0.0, "temperature_k", "must be > 0 K");
+  m.friction = node.get<double>("friction", base.friction);
+  node.check(m.friction >= 0.0, "friction", "must be >= 0");
+  m.restitution = node.get<double>("restitution", base.restitution);
+  check_unit_interval(node, "restitution", m.restitution);
+  node.reject_unknown_keys();
+  return m;
+}
+
+PhysicsSpec load_physics(const ConfigNode& node) {
+  node.expect_map();
+  PhysicsSpec p;
+  p.dt_s = node.get<double>("dt_s", p.dt_s);
+  node.check(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "must be within (0, 1] seconds");
+  const std::int64_t substeps = node.get<std::int64_t>("substeps", p.substeps);
+  node.check(substeps >= 1 && substeps <= 1000, "substeps", "must be a whole number in [1, 1000]");
+  p.substeps = static_cast<int>(substeps);
+  p.gravity_mps2 = node.get<Eigen::Vector3d>("gravity_mps2", p.gravity_mps2);
+  node.reject_unknown_keys();
+  return p;
+}
+
+WorldSpec load_world(const ConfigNode& node) {
+  node.expect_map();
+  WorldSpec w;
+  const ConfigNode bounds = node.child_or_null("bounds_m");
+  bounds.expect_map();
+  w.bounds_min_m = bounds.get<Eigen::Vector3d>("min", w.bounds_min_m);
+  w.bounds_max_m = bounds.get<Eigen::Vector3d>("max", w.bounds_max_m);
+  bounds.check((w.bounds_max_m - w.bounds_min_m).minCoeff() > 0.0, "max",
+               "every component of max must exceed min");
+  bounds.reject_unknown_keys();
+  node.reject_unknown_keys();
+  return w;
+}
+
+EnvironmentSpec load_environment(const ConfigNode& node) {
+  node.expect_map();
+  EnvironmentSpec e;
+  const ConfigNode atmosphere = node.child_or_null("atmosphere");
+  atmosphere.expect_map();
+  e.atmosphere.extinction_per_km = atmosphere.get<double>("extinction_per_km", 0.0);
+  atmosphere.check(e.atmosphere.extinction_per_km >= 0.0, "extinction_per_km", "must be >= 0");
+  atmosphere.reject_unknown_keys();
+  const ConfigNode turbulence = node.child_or_null("turbulence");
+  turbulence.expect_map();
+  if (turbulence.has("model")) e.turbulence.model = parse_choice(turbulence.child("model"), {"none"});
+  turbulence.reject_unknown_keys();
+  node.reject_unknown_keys();
+  return e;
+}
+
+RecordSpec load_record(const ConfigNode& node, const PhysicsSpec& physics) {
+  node.expect_map();
+  RecordSpec r;
+  r.truth_rate_hz = node.get<double>("truth_rate_hz", r.truth_rate_hz);
+  node.check(r.truth_rate_hz > 0.0, "truth_rate_hz", "must be > 0");
+  const double steps_per_row = 1.0 / (r.truth_rate_hz * physics.dt_s);
+  node.check(steps_per_row >= 1.0 - 1e-9 && std::abs(steps_per_row - std::round(steps_per_row)) < 1e-6,
+             "truth_rate_hz",
+             "must divide the physics rate 1/dt_s = " + std::to_string(1.0 / physics.dt_s) + " Hz");
+  node.reject_unknown_keys();
+  return r;
+}
+
+template <class Spec>
+void load_components(const ConfigNode& list, const TypeRegistry<ComponentType>& registry,
+                     const char* what, Scenario& scenario, std::vector<Spec>& out) {
+  for (const ConfigNode& item : list.items()) {
+    item.expect_map();
+    Spec spec;
+    spec.name = item.require<std::string>("name");
+    check_identifier(item, "name", spec.name);
+    for (const auto& existing : out) {
+      if (existing.name == spec.name) {
+        item.child("name").fail(std::string("duplicate ") + what + " name '" + spec.name + "'");
+      }
+    }
+    spec.type = item.require<std::string>("type");
+    const ComponentType* type = registry.find(spec.type);
+    if (type == nullptr) {
+      const auto names = registry.names();
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      item.child("type").fail(std::string("unknown ") + what + " type '" + spec.type + "'" +
+                              did_you_mean(spec.type, names) + "; available: " +
+                              (known.empty() ? "(none built in yet)" : known));
+    }
+    spec.params = type->resolve(item, scenario);
+    item.reject_unknown_keys();
+    out.push_back(std::move(spec));
+  }
+}
+
+Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocument>& document,
+                        const std::string& base_dir, const ScenarioOverrides& overrides,
+                        const Extensions& extensions) {
+  const ConfigNode top(root, "", document);
+  if (top.is_null()) top.fail("the scenario is empty");
+  top.expect_map();
+  Scenario s;
+  s.source_file = document->file;
+  s.name = top.get<std::string>("name", std::filesystem::path(document->file).stem().string());
+  check_identifier(top, "name", s.name);
+  s.description = top.get<std::string>("description", "");
+  s.seed = top.get<std::uint64_t>("seed", s.seed);
+  if (overrides.seed) s.seed = *overrides.seed;
+  s.duration_s = top.get<double>("duration_s", s.duration_s);
+  top.check(s.duration_s > 0.0, "duration_s", "must be > 0 seconds");
+  s.physics = load_physics(top.child_or_null("physics"));
+  const double steps = s.duration_s / s.physics.dt_s;
+  top.check(std::abs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps), "duration_s",
+            "must be a whole number of physics.dt_s steps (dt_s = " +
+                std::to_string(s.physics.dt_s) + ")");
+  s.world = load_world(top.child_or_null("world"));
+  s.environment = load_environment(top.child_or_null("environment"));
+
+  s.materials["default"] = MaterialSpec{};
+  for (const auto& [name, node] : top.child_or_null("materials").entries()) {
+    check_identifier(node, "", name);
+    s.materials[name] = load_material(node, MaterialSpec{});
+  }
+  for (const ConfigNode& item : top.child_or_null("entities").items()) {
+    load_entity(item, base_dir, extensions, s);
+  }
+  load_components(top.child_or_null("sensors"), extensions.sensors, "sensor", s, s.sensors);
+  load_components(top.child_or_null("pipelines"), extensions.pipelines, "pipeline", s, s.pipelines);
+  s.record = load_record(top.child_or_null("record"), s.physics);
+  top.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace
+
+std::string parse_choice(const ConfigNode& node, const std::vector<std::string>& options) {
+  const std::string value = node.as_string();
+  for (const auto& option : options) {
+    if (option == value) return value;
+  }
+  std::string list;
+  for (const auto& option : options) list += (list.empty() ? "" : ", ") + option;
+  node.fail("unknown value '" + value + "'" + did_you_mean(value, options) + "; expected one of: " + list);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& file_label,
+                            const std::string& base_dir, const ScenarioOverrides& overrides,
+                            const Extensions& extensions) {
+  auto document = std::make_shared<ConfigDocument>();
+  document->file = file_label;
+  YAML::Node root = parse_yaml_text(text, file_label);
+  apply_overrides(root, overrides.set, *document);
+  return load_from_root(root, document, base_dir, overrides, extensions);
+}
+
+Scenario load_scenario_file(const std::string& path, const ScenarioOverrides& overrides,
+                            const Extensions& extensions) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    SourceLocation loc;
+    loc.file = path;
+    throw InputError(loc, "", std::filesystem::exists(path, ec) ? "cannot read the scenario file"
+                                                                : "scenario file not found");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string base_dir =
+      std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
+  return load_scenario_text(buffer.str(), path, base_dir, overrides, extensions);
+}
+
+}  // namespace vtr

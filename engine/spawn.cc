@@ -1,0 +1,33 @@
+#include "engine/spawn.h"
+
+#include "engine/collision_shape.h"
+#include "engine/rotation.h"
+
+namespace vtr {
+
+void spawn_entities(const Scenario& scenario, const Extensions& extensions, World& world) {
+  for (const EntitySpec& entity : scenario.entities) {
+    if (!entity.shape) {
+      extensions.models.find(entity.model)->build(entity, scenario, world);
+      continue;
+    }
+    BodySpec body;
+    body.name = entity.name;
+    body.kind = entity.motion ? BodyKind::kKinematic
+                              : (entity.mass_kg > 0.0 ? BodyKind::kDynamic : BodyKind::kStatic);
+    const CollisionShape shape =
+        make_collision_shape(*entity.shape, body.kind == BodyKind::kDynamic, world);
+    body.shape = shape.shape;
+    body.mass_kg = entity.mass_kg;
+    if (shape.inertia_per_kg_m2) body.inertia_kgm2 = *shape.inertia_per_kg_m2 * entity.mass_kg;
+    body.X_WB = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
+    body.v_W_mps = entity.linear_velocity_mps;
+    body.w_W_radps = entity.angular_velocity_radps;
+    body.material = scenario.materials.at(entity.material);
+    body.material_name = entity.material;
+    if (entity.motion) body.trajectory.emplace(*entity.motion, entity.pose);
+    world.add_body(std::move(body));
+  }
+}
+
+}  // namespace vtr

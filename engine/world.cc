@@ -1,0 +1,143 @@
+#include "engine/world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cassert>
+
+#include "engine/bullet_convert.h"
+
+namespace vtr {
+
+World::World(const PhysicsSpec& physics)
+    : physics_(physics),
+      collision_configuration_(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher_(std::make_unique<btCollisionDispatcher>(collision_configuration_.get())),
+      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
+      dynamics_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                          solver_.get(),
+                                                          collision_configuration_.get())) {
+  dynamics_->setGravity(to_bt(physics_.gravity_mps2));
+}
+
+World::~World() {
+  for (auto it = constraints_.rbegin(); it != constraints_.rend(); ++it) {
+    dynamics_->removeConstraint(it->get());
+  }
+  for (auto it = bodies_.rbegin(); it != bodies_.rend(); ++it) {
+    dynamics_->removeRigidBody(it->body.get());
+  }
+}
+
+btCollisionShape* World::own_shape(std::unique_ptr<btCollisionShape> shape) {
+  shapes_.push_back(std::move(shape));
+  return shapes_.back().get();
+}
+
+void World::own_mesh_data(std::unique_ptr<btStridingMeshInterface> data) {
+  mesh_data_.push_back(std::move(data));
+}
+
+std::size_t World::add_body(BodySpec spec) {
+  assert(spec.shape != nullptr && !index_.count(spec.name));
+  const bool dynamic = spec.kind == BodyKind::kDynamic;
+  const double mass = dynamic ? spec.mass_kg : 0.0;
+  btVector3 inertia(0, 0, 0);
+  if (dynamic) {
+    if (spec.inertia_kgm2) {
+      inertia = to_bt(*spec.inertia_kgm2);
+    } else {
+      spec.shape->calculateLocalInertia(mass, inertia);
+    }
+  }
+  Body body;
+  body.name = spec.name;
+  body.kind = spec.kind;
+  body.material_name = spec.material_name;
+  body.trajectory = std::move(spec.trajectory);
+  btTransform start = to_bt(spec.X_WB);
+  if (body.trajectory) {
+    body.scripted = body.trajectory->evaluate(0.0);
+    start = btTransform(to_bt(body.scripted.q_WB), to_bt(body.scripted.p_W_m));
+  }
+  body.motion_state = std::make_unique<btDefaultMotionState>(start);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, body.motion_state.get(), spec.shape, inertia);
+  info.m_friction = spec.material.friction;
+  info.m_restitution = spec.material.restitution;
+  body.body = std::make_unique<btRigidBody>(info);
+  if (spec.kind == BodyKind::kKinematic) {
+    body.body->setCollisionFlags(body.body->getCollisionFlags() |
+                                 btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.body->setActivationState(DISABLE_DEACTIVATION);
+    body.body->setLinearVelocity(to_bt(body.scripted.v_W_mps));
+    body.body->setAngularVelocity(to_bt(body.scripted.w_W_radps));
+  } else if (dynamic) {
+    body.body->setLinearVelocity(to_bt(spec.v_W_mps));
+    body.body->setAngularVelocity(to_bt(spec.w_W_radps));
+  }
+  dynamics_->addRigidBody(body.body.get());
+  index_.emplace(body.name, bodies_.size());
+  bodies_.push_back(std::move(body));
+  return bodies_.size() - 1;
+}
+
+void World::add_constraint(std::unique_ptr<btTypedConstraint> constraint, bool disable_collisions) {
+  dynamics_->addConstraint(constraint.get(), disable_collisions);
+  constraints_.push_back(std::move(constraint));
+}
+
+void World::add_substep_callback(SubstepCallback callback) {
+  callbacks_.push_back(std::move(callback));
+}
+
+double World::time_s() const { return static_cast<double>(steps_) * physics_.dt_s; }
+
+void World::drive_kinematic_bodies(double t_s) {
+  for (Body& body : bodies_) {
+    if (body.kind != BodyKind::kKinematic) continue;
+    body.scripted = body.trajectory->evaluate(t_s);
+    const btTransform X(to_bt(body.scripted.q_WB), to_bt(body.scripted.p_W_m));
+    body.motion_state->setWorldTransform(X);
+  }
+}
+
+void World::step() {
+  const int substeps = physics_.substeps;
+  const double h = physics_.dt_s / substeps;
+  for (int s = 0; s < substeps; ++s) {
+    // Times are computed from integer counters so that no rounding accumulates over a run.
+    const std::int64_t substep_index = steps_ * substeps + s;
+    const double t_start = static_cast<double>(substep_index) * h;
+    drive_kinematic_bodies(static_cast<double>(substep_index + 1) * h);
+    for (const auto& callback : callbacks_) callback(*this, t_start, h);
+    // maxSubSteps = 0: exactly one Bullet step of length h, no interpolation.
+    dynamics_->stepSimulation(h, 0, h);
+  }
+  ++steps_;
+}
+
+std::optional<std::size_t> World::find_body(const std::string& name) const {
+  const auto it = index_.find(name);
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+BodyState World::state(std::size_t index) const {
+  const Body& body = bodies_[index];
+  BodyState s;
+  if (body.kind == BodyKind::kKinematic) {
+    s.p_WB_m = body.scripted.p_W_m;
+    s.q_WB = body.scripted.q_WB;
+    s.v_WB_mps = body.scripted.v_W_mps;
+    s.w_WB_radps = body.scripted.w_W_radps;
+    return s;
+  }
+  const btTransform& X = body.body->getWorldTransform();
+  s.p_WB_m = to_eigen(X.getOrigin());
+  s.q_WB = to_eigen(X.getRotation());
+  s.v_WB_mps = to_eigen(body.body->getLinearVelocity());
+  s.w_WB_radps = to_eigen(body.body->getAngularVelocity());
+  return s;
+}
+
+}  // namespace vtr

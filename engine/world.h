@@ -1,0 +1,129 @@
+// The Bullet rigid-body world: a registry of named bodies stepped at a fixed dt.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/motion.h"
+#include "engine/scenario.h"
+
+class btBroadphaseInterface;
+class btCollisionConfiguration;
+class btCollisionDispatcher;
+class btCollisionShape;
+class btConstraintSolver;
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+class btMotionState;
+class btTypedConstraint;
+class btStridingMeshInterface;
+
+namespace vtr {
+
+/// How a body moves.
+enum class BodyKind {
+  kStatic,     ///< never moves (mass 0)
+  kDynamic,    ///< integrated by Bullet
+  kKinematic,  ///< follows a scripted trajectory; pushes dynamic bodies, is not pushed
+};
+
+/// Everything needed to add one rigid body.
+struct BodySpec {
+  std::string name;                   ///< unique; multi-body models use "entity/part"
+  btCollisionShape* shape = nullptr;  ///< owned by the world (see World::own_shape)
+  BodyKind kind = BodyKind::kStatic;
+  double mass_kg = 0.0;               ///< > 0 for dynamic bodies
+  std::optional<Eigen::Vector3d> inertia_kgm2;  ///< principal inertia; from the shape if unset
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< initial pose
+  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();       ///< initial linear velocity
+  Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();     ///< initial angular velocity
+  MaterialSpec material;              ///< friction and restitution are used here
+  std::string material_name = "default";  ///< kept for the sensors
+  std::optional<KinematicTrajectory> trajectory;  ///< required for kinematic bodies
+};
+
+/// Pose and twist of a body, world frame.
+struct BodyState {
+  Eigen::Vector3d p_WB_m = Eigen::Vector3d::Zero();           ///< position, metres
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   ///< orientation
+  Eigen::Vector3d v_WB_mps = Eigen::Vector3d::Zero();         ///< linear velocity, m/s
+  Eigen::Vector3d w_WB_radps = Eigen::Vector3d::Zero();       ///< angular velocity, rad/s
+};
+
+/// Bullet discrete-dynamics world with fixed stepping. Not copyable.
+class World {
+ public:
+  /// Called before every Bullet substep with the substep start time and length (seconds);
+  /// models apply forces here (Bullet clears forces after each substep).
+  using SubstepCallback = std::function<void(World& world, double t_s, double h_s)>;
+
+  explicit World(const PhysicsSpec& physics);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Takes ownership of a collision shape and returns it for use in BodySpec.
+  btCollisionShape* own_shape(std::unique_ptr<btCollisionShape> shape);
+  /// Takes ownership of triangle data that a mesh shape points into.
+  void own_mesh_data(std::unique_ptr<btStridingMeshInterface> data);
+  /// Adds a body; returns its index. Precondition: the name is new and spec.shape is set.
+  std::size_t add_body(BodySpec spec);
+  /// Takes ownership of a constraint between bodies and adds it to the simulation.
+  void add_constraint(std::unique_ptr<btTypedConstraint> constraint, bool disable_collisions);
+  /// Registers a per-substep force callback.
+  void add_substep_callback(SubstepCallback callback);
+
+  /// Advances the world by one dt_s (physics.substeps Bullet steps).
+  void step();
+
+  double time_s() const;                          ///< simulated time, seconds
+  std::int64_t step_index() const { return steps_; }  ///< completed steps
+  double dt_s() const { return physics_.dt_s; }  ///< step length, seconds
+
+  std::size_t body_count() const { return bodies_.size(); }
+  const std::string& body_name(std::size_t index) const { return bodies_[index].name; }
+  BodyKind body_kind(std::size_t index) const { return bodies_[index].kind; }
+  const std::string& body_material(std::size_t index) const { return bodies_[index].material_name; }
+  /// Index of the named body, if any.
+  std::optional<std::size_t> find_body(const std::string& name) const;
+  /// Current state of a body (the scripted state for kinematic bodies).
+  BodyState state(std::size_t index) const;
+  /// The Bullet body, for models that attach constraints or apply forces.
+  btRigidBody* bullet_body(std::size_t index) const { return bodies_[index].body.get(); }
+  /// The Bullet world itself.
+  btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
+
+ private:
+  struct Body {
+    std::string name;
+    BodyKind kind;
+    std::string material_name;
+    std::unique_ptr<btMotionState> motion_state;
+    std::unique_ptr<btRigidBody> body;
+    std::optional<KinematicTrajectory> trajectory;
+    KinematicState scripted;
+  };
+
+  void drive_kinematic_bodies(double t_s);
+
+  PhysicsSpec physics_;
+  std::unique_ptr<btCollisionConfiguration> collision_configuration_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btStridingMeshInterface>> mesh_data_;
+  std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
+  std::vector<Body> bodies_;
+  std::unordered_map<std::string, std::size_t> index_;
+  std::vector<SubstepCallback> callbacks_;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace vtr

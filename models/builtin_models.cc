@@ -1,0 +1,11 @@
+#include "models/builtin_models.h"
+
+#include "models/conference_room.h"
+
+namespace vtr {
+
+void register_builtin_models(Extensions& extensions) {
+  extensions.models.add(conference_room_model_type());
+}
+
+}  // namespace vtr

@@ -1,0 +1,118 @@
+#include "models/conference_room.h"
+
+#include "engine/collision_shape.h"
+#include "engine/did_you_mean.h"
+#include "engine/rotation.h"
+#include "engine/scenario_writer.h"
+#include "engine/world.h"
+
+namespace vtr {
+namespace {
+
+void require_material(const ConfigNode& params, const std::string& key, const std::string& name,
+                      const Scenario& scenario) {
+  if (scenario.materials.count(name)) return;
+  std::vector<std::string> names;
+  for (const auto& [material, unused] : scenario.materials) names.push_back(material);
+  params.child(key).fail("unknown material '" + name + "'" + did_you_mean(name, names) +
+                         "; define it under 'materials'");
+}
+
+YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
+  ConferenceRoomParams p;
+  p.length_m = params.get<double>("length_m", p.length_m);
+  p.width_m = params.get<double>("width_m", p.width_m);
+  p.height_m = params.get<double>("height_m", p.height_m);
+  p.wall_thickness_m = params.get<double>("wall_thickness_m", p.wall_thickness_m);
+  for (const auto& [key, value] : {std::pair{"length_m", p.length_m}, {"width_m", p.width_m},
+                                   {"height_m", p.height_m}, {"wall_thickness_m", p.wall_thickness_m}}) {
+    params.check(value > 0.0, key, "must be > 0 metres");
+  }
+  p.ceiling = params.get<bool>("ceiling", p.ceiling);
+  p.floor_material = params.get<std::string>("floor_material", p.floor_material);
+  p.wall_material = params.get<std::string>("wall_material", p.wall_material);
+  require_material(params, "floor_material", p.floor_material, scenario);
+  require_material(params, "wall_material", p.wall_material, scenario);
+  params.reject_unknown_keys();
+
+  YAML::Node out(YAML::NodeType::Map);
+  out["length_m"] = number_node(p.length_m);
+  out["width_m"] = number_node(p.width_m);
+  out["height_m"] = number_node(p.height_m);
+  out["wall_thickness_m"] = number_node(p.wall_thickness_m);
+  out["ceiling"] = p.ceiling;
+  out["floor_material"] = p.floor_material;
+  out["wall_material"] = p.wall_material;
+  return out;
+}
+
+void add_static_box(World& world, const std::string& name, const Eigen::Isometry3d& X_WR,
+                    const Eigen::Vector3d& centre_R, const Eigen::Vector3d& size_m,
+                    const std::string& material, const Scenario& scenario) {
+  ShapeSpec shape;
+  shape.kind = ShapeSpec::Kind::kBox;
+  shape.size_m = size_m;
+  BodySpec body;
+  body.name = name;
+  body.shape = make_collision_shape(shape, false, world).shape;
+  body.kind = BodyKind::kStatic;
+  body.X_WB = X_WR * Eigen::Translation3d(centre_R);
+  body.material = scenario.materials.at(material);
+  body.material_name = material;
+  world.add_body(std::move(body));
+}
+
+void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
+  const ConferenceRoomParams p = conference_room_params(entity.params);
+  const Eigen::Isometry3d X_WR = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
+  ShapeSpec plane;
+  plane.kind = ShapeSpec::Kind::kPlane;
+  BodySpec floor;
+  floor.name = entity.name + "/floor";
+  floor.shape = make_collision_shape(plane, false, world).shape;
+  floor.X_WB = X_WR;
+  floor.material = scenario.materials.at(p.floor_material);
+  floor.material_name = p.floor_material;
+  world.add_body(std::move(floor));
+
+  const double t = p.wall_thickness_m;
+  const double hx = 0.5 * p.length_m, hy = 0.5 * p.width_m, hz = 0.5 * p.height_m;
+  const std::string& wall = p.wall_material;
+  add_static_box(world, entity.name + "/wall_front", X_WR, {hx + 0.5 * t, 0, hz},
+                 {t, p.width_m + 2 * t, p.height_m}, wall, scenario);
+  add_static_box(world, entity.name + "/wall_back", X_WR, {-hx - 0.5 * t, 0, hz},
+                 {t, p.width_m + 2 * t, p.height_m}, wall, scenario);
+  add_static_box(world, entity.name + "/wall_left", X_WR, {0, hy + 0.5 * t, hz},
+                 {p.length_m, t, p.height_m}, wall, scenario);
+  add_static_box(world, entity.name + "/wall_right", X_WR, {0, -hy - 0.5 * t, hz},
+                 {p.length_m, t, p.height_m}, wall, scenario);
+  if (p.ceiling) {
+    add_static_box(world, entity.name + "/ceiling", X_WR, {0, 0, p.height_m + 0.5 * t},
+                   {p.length_m + 2 * t, p.width_m + 2 * t, t}, wall, scenario);
+  }
+}
+
+}  // namespace
+
+ConferenceRoomParams conference_room_params(const YAML::Node& params) {
+  ConferenceRoomParams p;
+  p.length_m = params["length_m"].as<double>();
+  p.width_m = params["width_m"].as<double>();
+  p.height_m = params["height_m"].as<double>();
+  p.wall_thickness_m = params["wall_thickness_m"].as<double>();
+  p.ceiling = params["ceiling"].as<bool>();
+  p.floor_material = params["floor_material"].as<std::string>();
+  p.wall_material = params["wall_material"].as<std::string>();
+  return p;
+}
+
+ModelType conference_room_model_type() {
+  ModelType type;
+  type.name = "conference_room";
+  type.description = "90 x 44 ft indoor range of seed 000: floor plane and four walls";
+  type.resolve_params = resolve;
+  type.build = build;
+  return type;
+}
+
+}  // namespace vtr

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# vtr set-up: installs missing Debian packages, configures and builds, then
+#   bootstrap.sh run   [vtr run args...]  -> runs the default scenario and prints the run directory
+#   bootstrap.sh test                      -> runs the whole test suite through ctest
+#   bootstrap.sh build                     -> only installs and builds
+# Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+
+packages=(
+  cmake ninja-build g++ pkg-config git
+  libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libtinygltf-dev libstb-dev libassimp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "vtr setup: installing ${missing[*]}" >&2
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+preset=${VTR_PRESET:-release}
+build_dir=${VTR_BUILD_DIR:-build/$preset}
+jobs=$(nproc)
+cmake --preset "$preset" -B "$build_dir" >&2
+cmake --build "$build_dir" -j "$jobs" >&2
+
+mode=${1:-build}
+shift || true
+case "$mode" in
+  build) ;;
+  run) exec "$build_dir/apps/vtr" run "$@" ;;
+  test) cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
+  *) echo "usage: $0 {build|run|test} [args...]" >&2; exit 2 ;;
+esac

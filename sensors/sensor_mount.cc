@@ -1,0 +1,23 @@
+#include "sensors/sensor_mount.h"
+
+namespace vtr {
+
+Eigen::Matrix3d optical_to_mount_rotation() {
+  // Optical x (right) = mount -y, optical y (down) = mount -z, optical z (forward) = mount +x.
+  Eigen::Matrix3d R_MO;
+  R_MO.col(0) = -Eigen::Vector3d::UnitY();
+  R_MO.col(1) = -Eigen::Vector3d::UnitZ();
+  R_MO.col(2) = Eigen::Vector3d::UnitX();
+  return R_MO;
+}
+
+Eigen::Isometry3d optical_pose_in_world(const Eigen::Isometry3d& X_WB, const SensorMount& mount) {
+  Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();
+  X_BM.linear() = mount.R_BM.normalized().toRotationMatrix();
+  X_BM.translation() = mount.p_BM_m;
+  Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();
+  X_MO.linear() = optical_to_mount_rotation();
+  return X_WB * X_BM * X_MO;
+}
+
+}  // namespace vtr

@@ -1,0 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(vtr_test_support STATIC test_support.cc)
+target_include_directories(vtr_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models GTest::gtest)
+target_compile_definitions(vtr_test_support PUBLIC
+  VTR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VTR_BINARY="$<TARGET_FILE:vtr>")
+
+# vtr_test(NAME SOURCE LIBS... [LABELS l1;l2])
+function(vtr_test name source)
+  cmake_parse_arguments(arg "" "" "LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set(label unit)
+  if(arg_LABELS)
+    set(label ${arg_LABELS})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+vtr_test(world_physics_test engine/world_physics_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(motion_test engine/motion_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(mesh_loader_test engine/mesh_loader_test.cc LIBS vtr_test_support)
+vtr_test(scenario_validation_test engine/scenario_validation_test.cc LIBS vtr_test_support)
+vtr_test(overrides_test engine/overrides_test.cc LIBS vtr_test_support)
+vtr_test(scenario_roundtrip_test engine/scenario_roundtrip_test.cc LIBS vtr_test_support)
+vtr_test(random_stream_test engine/random_stream_test.cc LIBS vtr_test_support)
+vtr_test(recorder_test engine/recorder_test.cc LIBS vtr_test_support)
+vtr_test(conference_room_test models/conference_room_test.cc LIBS vtr_test_support)
+vtr_test(sensor_mount_test sensors/sensor_mount_test.cc LIBS vtr_sensors)
+vtr_test(lidar_point_cloud_test perception/lidar_point_cloud_test.cc LIBS vtr_perception)
+vtr_test(pid_test controllers/pid_test.cc LIBS vtr_controllers)
+vtr_test(determinism_test integration/determinism_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(cli_test integration/cli_test.cc LIBS vtr_test_support LABELS integration)
+add_dependencies(cli_test vtr)
+add_dependencies(determinism_test vtr)
+
+# DESIGN.md dependency rule, checked on the sources too (the CMake link check runs at configure).
+add_test(NAME flight_code_includes
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_flight_code_includes.cmake)
+set_tests_properties(flight_code_includes PROPERTIES LABELS dependency-rule)

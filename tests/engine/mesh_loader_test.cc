@@ -1,0 +1,77 @@
+// Mesh loading through tinygltf and assimp, checked against the hand-authored files.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/input_error.h"
+#include "engine/mesh.h"
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+const std::string kMeshes = std::string(VTR_TEST_DATA_DIR) + "/meshes/";
+
+TEST(MeshLoader, GltfTetrahedronCountsAndAxes) {
+  const TriangleMesh mesh = load_mesh_file(kMeshes + "tetrahedron.gltf", Eigen::Vector3d::Ones(), "k");
+  EXPECT_EQ(mesh.positions_m.size(), 4u);
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  // The file's node moves the mesh +2 along glTF z (its "front"), which is vtr +x; the apex at
+  // glTF y = 1 ("up") is vtr z = 1; glTF x maps to vtr y.
+  const Eigen::Vector3f lo = mesh.bounds_min(), hi = mesh.bounds_max();
+  EXPECT_NEAR(lo.x(), 2.0 - 0.5, 1e-6);
+  EXPECT_NEAR(hi.x(), 2.0 + 1.0, 1e-6);
+  EXPECT_NEAR(lo.y(), -0.866, 1e-6);
+  EXPECT_NEAR(hi.y(), 0.866, 1e-6);
+  EXPECT_NEAR(lo.z(), 0.0, 1e-6);
+  EXPECT_NEAR(hi.z(), 1.0, 1e-6);
+  for (const auto& t : mesh.triangles) {
+    for (auto i : t) EXPECT_LT(i, mesh.positions_m.size());
+  }
+}
+
+TEST(MeshLoader, ObjCubeCountsBoundsAndScale) {
+  const TriangleMesh mesh = load_mesh_file(kMeshes + "cube.obj", Eigen::Vector3d(2, 1, 0.5), "k");
+  EXPECT_EQ(mesh.positions_m.size(), 8u);
+  EXPECT_EQ(mesh.triangles.size(), 12u);  // 6 quads, triangulated
+  EXPECT_TRUE(mesh.bounds_min().isApprox(Eigen::Vector3f(-1, -0.5, -0.25)));
+  EXPECT_TRUE(mesh.bounds_max().isApprox(Eigen::Vector3f(1, 0.5, 0.25)));
+  // Closed surface: total signed volume by the divergence theorem equals 2 * 1 * 0.5 = 1 m^3.
+  double volume = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.positions_m[t[0]].cast<double>();
+    const Eigen::Vector3d b = mesh.positions_m[t[1]].cast<double>();
+    const Eigen::Vector3d c = mesh.positions_m[t[2]].cast<double>();
+    volume += a.dot(b.cross(c)) / 6.0;
+  }
+  EXPECT_NEAR(std::abs(volume), 1.0, 1e-6);
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_mesh_file(path, Eigen::Vector3d::Ones(), "entities.x.shape.mesh.file");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshLoader, MissingAndMalformedFilesAreInputErrors) {
+  EXPECT_NE(error_of(kMeshes + "nope.obj").find("mesh file not found"), std::string::npos);
+  const std::string dir = test::make_temp_dir("mesh");
+  std::ofstream(dir + "/broken.gltf") << "{ this is not json";
+  const std::string gltf = error_of(dir + "/broken.gltf");
+  EXPECT_NE(gltf.find("cannot read glTF"), std::string::npos) << gltf;
+  EXPECT_NE(gltf.find("broken.gltf"), std::string::npos);
+  std::ofstream(dir + "/broken.obj") << "this is not an obj file\n";
+  const std::string obj = error_of(dir + "/broken.obj");
+  EXPECT_FALSE(obj.empty());
+  EXPECT_NE(obj.find("entities.x.shape.mesh.file"), std::string::npos) << obj;
+  std::filesystem::create_directories(dir + "/folder.obj");
+  EXPECT_NE(error_of(dir + "/folder.obj").find("not a regular file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vtr

@@ -1,0 +1,93 @@
+// The `vtr` command line as a user meets it: exit codes, messages, files on disk.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kVtr = VTR_BINARY;
+
+TEST(Cli, VersionAndHelpOnEverySubcommand) {
+  std::string out;
+  EXPECT_EQ(test::run_shell(kVtr + " --version", &out), 0);
+  EXPECT_EQ(out, "vtr 0.1.0\n");
+  for (const char* sub : {"run", "validate", "scenarios"}) {
+    EXPECT_EQ(test::run_shell(kVtr + " " + sub + " --help", &out), 0) << sub;
+    EXPECT_NE(out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(test::run_shell(kVtr + " frobnicate 2>/dev/null"), 2);
+  EXPECT_EQ(test::run_shell(kVtr + " run --bogus 2>/dev/null"), 2);
+}
+
+TEST(Cli, ScenariosListsShippedOnesWithDescriptions) {
+  std::string out;
+  ASSERT_EQ(test::run_shell(kVtr + " scenarios", &out), 0);
+  EXPECT_NE(out.find("falling_bodies"), std::string::npos);
+  EXPECT_NE(out.find("[default]"), std::string::npos);
+  EXPECT_NE(out.find("conference_room  The 90 x 44 ft indoor range"), std::string::npos) << out;
+}
+
+TEST(Cli, RunPrintsTheRunDirectoryAndWritesIt) {
+  const std::string dir = test::make_temp_dir("cli-run") + "/run";
+  std::string out;
+  ASSERT_EQ(test::run_shell(kVtr + " run --out " + dir + " --set duration_s=1 2>/dev/null", &out), 0);
+  EXPECT_EQ(out, dir + "\n");
+  for (const char* f : {"summary.json", "scenario.resolved.yaml", "truth.csv", "events.jsonl"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  }
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["outcome"], "ok");
+  EXPECT_EQ(summary["steps"], 500);
+  // A finished run is not overwritten by accident...
+  const std::string before = test::read_file(dir + "/truth.csv");
+  EXPECT_EQ(test::run_shell(kVtr + " run --out " + dir + " 2>/dev/null"), 2);
+  EXPECT_EQ(test::read_file(dir + "/truth.csv"), before);
+  // ...and the resolved scenario reproduces the run exactly.
+  const std::string again = test::make_temp_dir("cli-rerun") + "/run";
+  ASSERT_EQ(test::run_shell(kVtr + " run " + dir + "/scenario.resolved.yaml --out " + again + " 2>/dev/null"), 0);
+  EXPECT_TRUE(test::read_file(again + "/truth.csv") == before);
+}
+
+TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
+  const std::string dir = test::make_temp_dir("cli-bad");
+  std::ofstream(dir + "/bad.yaml") << "name: bad\nphysics:\n  dt_s: -1\n";
+  std::string err;
+  EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/bad.yaml --out " + dir + "/out 2>&1", &err), 2);
+  EXPECT_NE(err.find(dir + "/bad.yaml:3:9: physics.dt_s: must be within (0, 1] seconds"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  EXPECT_EQ(test::run_shell(kVtr + " validate " + dir + "/bad.yaml 2>&1", &err), 2);
+  EXPECT_EQ(test::run_shell(kVtr + " validate " + dir + "/missing.yaml 2>&1", &err), 2);
+  EXPECT_NE(err.find("missing.yaml: scenario file not found"), std::string::npos) << err;
+  EXPECT_EQ(test::run_shell(kVtr + " run --set physics.dt_s=abc --out " + dir + "/out2 2>&1", &err), 2);
+  EXPECT_NE(err.find("(--set physics.dt_s=abc): physics.dt_s: expected a number"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/out2"));
+  std::string ok;
+  EXPECT_EQ(test::run_shell(kVtr + " validate falling_bodies", &ok), 0);
+  EXPECT_NE(ok.find("ok (7 entities"), std::string::npos) << ok;
+}
+
+TEST(Cli, RuntimeFailureExitsOneAndKeepsTheRecord) {
+  const std::string dir = test::make_temp_dir("cli-fail");
+  std::ofstream(dir + "/fall.yaml") << "name: fall\nduration_s: 10\nworld: {bounds_m: {min: [-5, -5, -5], max: [5, 5, 5]}}\n"
+                                       "entities:\n  - name: rock\n    shape: {sphere: {radius_m: 0.1}}\n    mass_kg: 1\n";
+  std::string err;
+  EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/fall.yaml --out " + dir + "/out 2>&1 >/dev/null", &err), 1);
+  EXPECT_NE(err.find("left the world bounds"), std::string::npos) << err;
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["outcome"], "error");
+  // z = -g t^2 / 2 reaches -5 m after about 1.01 s: the record covers that second at 50 Hz.
+  std::ifstream csv(dir + "/out/truth.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_NEAR(rows - 1, 51, 1);
+}
+
+}  // namespace
+}  // namespace vtr

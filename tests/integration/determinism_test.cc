@@ -1,0 +1,36 @@
+// Same scenario + seed -> byte-identical truth.csv and events.jsonl, and summary.json equal
+// apart from wall_time_s and real_time_factor. Runs the real `vtr` binary twice.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+nlohmann::json summary_without_wall_clock(const std::string& dir) {
+  nlohmann::json j = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  j.erase("wall_time_s");
+  j.erase("real_time_factor");
+  return j;
+}
+
+void expect_identical_runs(const std::string& scenario_arg, const std::string& tag) {
+  const std::string base = test::make_temp_dir(tag);
+  const std::string a = base + "/a", b = base + "/b";
+  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " + a + " 2>/dev/null"), 0);
+  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " + b + " 2>/dev/null"), 0);
+  for (const char* file : {"truth.csv", "events.jsonl", "scenario.resolved.yaml"}) {
+    const std::string x = test::read_file(a + "/" + file);
+    EXPECT_FALSE(x.empty()) << file;
+    EXPECT_TRUE(x == test::read_file(b + "/" + file)) << file << " differs";
+  }
+  EXPECT_EQ(summary_without_wall_clock(a), summary_without_wall_clock(b));
+  EXPECT_EQ(summary_without_wall_clock(a)["seed"], 11);
+}
+
+TEST(Determinism, DefaultScenarioTwice) { expect_identical_runs("", "det-default"); }
+TEST(Determinism, MeshScenarioTwice) { expect_identical_runs("mesh_drop", "det-mesh"); }
+
+}  // namespace
+}  // namespace vtr

@@ -1,0 +1,36 @@
+// Sensor mounting: optical frame conventions (REP-103) and pose composition.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sensors/sensor_mount.h"
+
+namespace vtr {
+namespace {
+
+TEST(SensorMount, OpticalAxesInTheMountFrame) {
+  const Eigen::Matrix3d R = optical_to_mount_rotation();
+  EXPECT_TRUE((R * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX()));   // looks forward
+  EXPECT_TRUE((R * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitY()));  // right
+  EXPECT_TRUE((R * Eigen::Vector3d::UnitY()).isApprox(-Eigen::Vector3d::UnitZ()));  // down
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+}
+
+TEST(SensorMount, ComposedPoseMatchesHandComputedGeometry) {
+  // Body at (10, 0, 1) yawed +90 deg (facing world +y); sensor 0.5 m ahead, pitched 30 deg down.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(10, 0, 1);
+  X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  SensorMount mount;
+  mount.p_BM_m = Eigen::Vector3d(0.5, 0, 0);
+  mount.R_BM = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()));  // +pitch = nose down
+  const Eigen::Isometry3d X_WO = optical_pose_in_world(X_WB, mount);
+  EXPECT_TRUE(X_WO.translation().isApprox(Eigen::Vector3d(10, 0.5, 1)));
+  const Eigen::Vector3d boresight = X_WO.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_TRUE(boresight.isApprox(Eigen::Vector3d(0, std::cos(M_PI / 6), -std::sin(M_PI / 6))));
+  // Image "right" stays horizontal: world +x for a sensor facing +y (its left is world -x).
+  EXPECT_TRUE((X_WO.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d(1, 0, 0)));
+}
+
+}  // namespace
+}  // namespace vtr

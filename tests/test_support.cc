@@ -1,0 +1,66 @@
+#include "tests/test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/input_error.h"
+#include "models/builtin_models.h"
+
+namespace vtr::test {
+
+const Extensions& extensions() {
+  static const Extensions all = [] {
+    Extensions e;
+    register_builtin_models(e);
+    return e;
+  }();
+  return all;
+}
+
+Scenario load_text(const std::string& yaml, const ScenarioOverrides& overrides) {
+  return load_scenario_text(yaml, "test.yaml", VTR_TEST_DATA_DIR, overrides, extensions());
+}
+
+std::string load_error(const std::string& yaml, const ScenarioOverrides& overrides) {
+  try {
+    load_text(yaml, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string make_temp_dir(const std::string& tag) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("vtr-test-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+int run_shell(const std::string& command, std::string* out) {
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  std::string text;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
+  const int status = ::pclose(pipe);
+  if (out != nullptr) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace vtr::test

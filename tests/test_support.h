@@ -1,0 +1,30 @@
+// Shared helpers for the test suite.
+#pragma once
+
+#include <string>
+
+#include "engine/extensions.h"
+#include "engine/scenario.h"
+#include "engine/scenario_loader.h"
+
+namespace vtr::test {
+
+/// Extensions with every built-in model registered.
+const Extensions& extensions();
+
+/// Loads scenario YAML text labelled "test.yaml" (relative paths resolve to the test data dir).
+Scenario load_text(const std::string& yaml, const ScenarioOverrides& overrides = {});
+
+/// The message of the InputError that loading `yaml` throws, or "" if it loads.
+std::string load_error(const std::string& yaml, const ScenarioOverrides& overrides = {});
+
+/// A fresh, empty directory under the system temp dir.
+std::string make_temp_dir(const std::string& tag);
+
+/// Whole file as a string ("" if missing).
+std::string read_file(const std::string& path);
+
+/// Runs a shell command, returns its exit status and captures stdout into *out (if non-null).
+int run_shell(const std::string& command, std::string* out = nullptr);
+
+}  // namespace vtr::test
