@@ -18,7 +18,7 @@ namespace vtr {
 namespace {
 
 const char* const kRunFiles[] = {"summary.json", "scenario.resolved.yaml", "truth.csv",
-                                 "events.jsonl", "truth.csv.partial", "events.jsonl.partial"};
+                                 "events.jsonl", "truth.csv.partial",      "events.jsonl.partial"};
 
 std::string utc_stamp() {
   const std::time_t now = std::time(nullptr);
@@ -44,8 +44,9 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
     if (!command.overwrite) {
       SourceLocation loc;
       loc.file = dir;
-      throw InputError(loc, "--out", "already holds a finished run (summary.json); choose another "
-                                     "--out or pass --overwrite");
+      throw InputError(loc, "--out",
+                       "already holds a finished run (summary.json); choose another "
+                       "--out or pass --overwrite");
     }
     for (const char* file : kRunFiles) fs::remove(dir + "/" + file, ec);
   }

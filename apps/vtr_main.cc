@@ -11,7 +11,9 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM; read between physics steps
 
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
+extern "C" void request_stop(int) {
+  g_stop_requested.store(true);
+}
 
 }  // namespace
 
@@ -22,18 +24,22 @@ int main(int argc, char** argv) {
 
   vtr::RunCommand run;
   CLI::App* run_app = app.add_subcommand("run", "Run a scenario headless and record it");
-  run_app->add_option("scenario", run.scenario,
-                      "Scenario YAML file or shipped scenario name (default: the built-in default)");
+  run_app->add_option(
+      "scenario", run.scenario,
+      "Scenario YAML file or shipped scenario name (default: the built-in default)");
   run_app->add_option("--out", run.out_dir, "Run directory (default: runs/NAME-UTCTIME)");
   run_app->add_option("--seed", run.seed, "Root random seed (overrides the scenario's seed)");
-  run_app->add_option("--set", run.set, "Override a value: --set sensors.lidar.fov_deg=9 (repeatable)");
+  run_app->add_option("--set", run.set,
+                      "Override a value: --set sensors.lidar.fov_deg=9 (repeatable)");
   run_app->add_flag("--overwrite", run.overwrite, "Replace a finished run in --out");
 
   std::string validate_file;
   std::vector<std::string> validate_set;
   CLI::App* validate_app = app.add_subcommand("validate", "Parse and validate a scenario only");
-  validate_app->add_option("scenario", validate_file, "Scenario YAML file or shipped name")->required();
-  validate_app->add_option("--set", validate_set, "Override a value before validating (repeatable)");
+  validate_app->add_option("scenario", validate_file, "Scenario YAML file or shipped name")
+      ->required();
+  validate_app->add_option("--set", validate_set,
+                           "Override a value before validating (repeatable)");
 
   CLI::App* scenarios_app = app.add_subcommand("scenarios", "List the shipped scenarios");
 

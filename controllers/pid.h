@@ -9,9 +9,9 @@ namespace vtr {
 /// Gains and limits of a PID loop. Units: the output unit per unit of error (kp),
 /// per unit of error-second (ki), per unit of error/second (kd).
 struct PidGains {
-  double kp = 0.0;  ///< proportional gain
-  double ki = 0.0;  ///< integral gain, 1/s
-  double kd = 0.0;  ///< derivative gain, s
+  double kp = 0.0;                       ///< proportional gain
+  double ki = 0.0;                       ///< integral gain, 1/s
+  double kd = 0.0;                       ///< derivative gain, s
   double derivative_filter_tau_s = 0.0;  ///< time constant of the derivative low-pass, s (0 = none)
   double output_min = -std::numeric_limits<double>::infinity();  ///< lower output limit
   double output_max = std::numeric_limits<double>::infinity();   ///< upper output limit

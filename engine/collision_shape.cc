@@ -16,7 +16,9 @@ constexpr int kAnnulusSegments = 32;
 
 // Bullet's default 4 cm margin rounds small convex shapes too much; keep it below 20 % of the
 // smallest dimension.
-double margin_for(double smallest_dimension_m) { return std::min(0.04, 0.2 * smallest_dimension_m); }
+double margin_for(double smallest_dimension_m) {
+  return std::min(0.04, 0.2 * smallest_dimension_m);
+}
 
 btCollisionShape* annulus_shape(const ShapeSpec& spec, World& world) {
   auto compound = std::make_unique<btCompoundShape>();
@@ -81,8 +83,8 @@ CollisionShape make_collision_shape(const ShapeSpec& spec, bool dynamic, World& 
     case ShapeSpec::Kind::kAnnulus: {
       out.shape = annulus_shape(spec, world);
       // Thick ring about its axis z: Izz = (ri^2 + ro^2)/2, Ixx = Iyy = (3 (ri^2 + ro^2) + h^2)/12.
-      const double r2 = spec.inner_radius_m * spec.inner_radius_m +
-                        spec.outer_radius_m * spec.outer_radius_m;
+      const double r2 =
+          spec.inner_radius_m * spec.inner_radius_m + spec.outer_radius_m * spec.outer_radius_m;
       const double h2 = spec.thickness_m * spec.thickness_m;
       const double ixx = (3.0 * r2 + h2) / 12.0;
       out.inertia_per_kg_m2 = Eigen::Vector3d(ixx, ixx, 0.5 * r2);

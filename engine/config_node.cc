@@ -89,9 +89,9 @@ std::vector<ConfigNode> ConfigNode::items() const {
   for (std::size_t i = 0; i < node_.size(); ++i) {
     const YAML::Node item = node_[i];
     std::string item_path = path_ + "[" + std::to_string(i) + "]";
-    const bool plain_name =
-        item.IsMap() && item["name"] && item["name"].IsScalar() && !item["name"].Scalar().empty() &&
-        item["name"].Scalar().find_first_of(" .[]") == std::string::npos;
+    const bool plain_name = item.IsMap() && item["name"] && item["name"].IsScalar() &&
+                            !item["name"].Scalar().empty() &&
+                            item["name"].Scalar().find_first_of(" .[]") == std::string::npos;
     if (plain_name) {
       item_path = child_path(item["name"].Scalar());
     }
@@ -163,7 +163,8 @@ std::vector<double> ConfigNode::as_number_list() const {
   if (!node_.IsSequence()) fail("expected a list of numbers, got " + describe(node_));
   std::vector<double> out;
   for (std::size_t i = 0; i < node_.size(); ++i) {
-    out.push_back(ConfigNode(node_[i], path_ + "[" + std::to_string(i) + "]", document_).as_number());
+    out.push_back(
+        ConfigNode(node_[i], path_ + "[" + std::to_string(i) + "]", document_).as_number());
   }
   return out;
 }
@@ -177,19 +178,33 @@ Eigen::Vector3d ConfigNode::as_vector3() const {
 }
 
 template <>
-double ConfigNode::convert<double>() const { return as_number(); }
+double ConfigNode::convert<double>() const {
+  return as_number();
+}
 template <>
-std::int64_t ConfigNode::convert<std::int64_t>() const { return as_integer(); }
+std::int64_t ConfigNode::convert<std::int64_t>() const {
+  return as_integer();
+}
 template <>
-std::uint64_t ConfigNode::convert<std::uint64_t>() const { return as_seed(); }
+std::uint64_t ConfigNode::convert<std::uint64_t>() const {
+  return as_seed();
+}
 template <>
-bool ConfigNode::convert<bool>() const { return as_bool(); }
+bool ConfigNode::convert<bool>() const {
+  return as_bool();
+}
 template <>
-std::string ConfigNode::convert<std::string>() const { return as_string(); }
+std::string ConfigNode::convert<std::string>() const {
+  return as_string();
+}
 template <>
-Eigen::Vector3d ConfigNode::convert<Eigen::Vector3d>() const { return as_vector3(); }
+Eigen::Vector3d ConfigNode::convert<Eigen::Vector3d>() const {
+  return as_vector3();
+}
 template <>
-std::vector<double> ConfigNode::convert<std::vector<double>>() const { return as_number_list(); }
+std::vector<double> ConfigNode::convert<std::vector<double>>() const {
+  return as_number_list();
+}
 
 template <class T>
 T ConfigNode::get(const std::string& key, const T& fallback) const {
@@ -211,8 +226,8 @@ template bool ConfigNode::get<bool>(const std::string&, const bool&) const;
 template std::string ConfigNode::get<std::string>(const std::string&, const std::string&) const;
 template Eigen::Vector3d ConfigNode::get<Eigen::Vector3d>(const std::string&,
                                                           const Eigen::Vector3d&) const;
-template std::vector<double> ConfigNode::get<std::vector<double>>(
-    const std::string&, const std::vector<double>&) const;
+template std::vector<double> ConfigNode::get<std::vector<double>>(const std::string&,
+                                                                  const std::vector<double>&) const;
 template double ConfigNode::require<double>(const std::string&) const;
 template std::int64_t ConfigNode::require<std::int64_t>(const std::string&) const;
 template std::string ConfigNode::require<std::string>(const std::string&) const;
@@ -239,8 +254,8 @@ void ConfigNode::reject_unknown_keys() const {
     std::string expected;
     for (const auto& k : known) expected += (expected.empty() ? "" : ", ") + k;
     ConfigNode(it->first, child_path(key), document_)
-        .fail("unknown key '" + key + "'" + did_you_mean(key, known) + "; expected one of: " +
-              expected);
+        .fail("unknown key '" + key + "'" + did_you_mean(key, known) +
+              "; expected one of: " + expected);
   }
 }
 

@@ -18,8 +18,8 @@ namespace vtr {
 
 /// Shared facts about the document a ConfigNode belongs to.
 struct ConfigDocument {
-  std::string file;                             ///< shown in messages
-  std::map<std::string, std::string> origins;   ///< key path -> "--set ..." for overridden values
+  std::string file;                            ///< shown in messages
+  std::map<std::string, std::string> origins;  ///< key path -> "--set ..." for overridden values
 };
 
 /// Typed, location-aware access to a YAML mapping, sequence or scalar.
@@ -51,12 +51,12 @@ class ConfigNode {
   std::vector<std::pair<std::string, ConfigNode>> entries() const;
 
   /// Value conversions of this node; each fails with "expected ..." on a type mismatch.
-  double as_number() const;          ///< finite real number
-  std::int64_t as_integer() const;   ///< whole number
-  std::uint64_t as_seed() const;     ///< non-negative whole number below 2^64
-  bool as_bool() const;              ///< true/false
-  std::string as_string() const;     ///< scalar text
-  Eigen::Vector3d as_vector3() const;  ///< sequence of exactly three finite numbers
+  double as_number() const;                    ///< finite real number
+  std::int64_t as_integer() const;             ///< whole number
+  std::uint64_t as_seed() const;               ///< non-negative whole number below 2^64
+  bool as_bool() const;                        ///< true/false
+  std::string as_string() const;               ///< scalar text
+  Eigen::Vector3d as_vector3() const;          ///< sequence of exactly three finite numbers
   std::vector<double> as_number_list() const;  ///< sequence of finite numbers
 
   /// Typed getter with a default: T in {double, std::int64_t, std::uint64_t, bool, std::string,

@@ -18,7 +18,8 @@ ShapeSpec load_shape(const ConfigNode& node, const std::string& base_dir) {
   const auto entries = node.entries();
   const std::vector<std::string> kinds = {"box", "sphere", "cylinder", "annulus", "plane", "mesh"};
   if (entries.size() != 1) {
-    node.fail("expected exactly one shape kind, one of: box, sphere, cylinder, annulus, plane, mesh");
+    node.fail(
+        "expected exactly one shape kind, one of: box, sphere, cylinder, annulus, plane, mesh");
   }
   const auto& [kind_name, body] = entries.front();
   ShapeSpec shape;
@@ -71,9 +72,9 @@ ShapeSpec load_shape(const ConfigNode& node, const std::string& base_dir) {
       body.child("file").fail(e.message() + ": " + shape.mesh_file);
     }
   } else {
-    node.child_or_null(kind_name).fail("unknown shape kind '" + kind_name + "'" +
-                                       did_you_mean(kind_name, kinds) +
-                                       "; expected one of: box, sphere, cylinder, annulus, plane, mesh");
+    node.child_or_null(kind_name).fail(
+        "unknown shape kind '" + kind_name + "'" + did_you_mean(kind_name, kinds) +
+        "; expected one of: box, sphere, cylinder, annulus, plane, mesh");
   }
   body.reject_unknown_keys();
   return shape;
@@ -84,8 +85,8 @@ MotionSpec load_motion(const ConfigNode& node) {
   MotionSpec motion;
   if (node.has("interpolation")) {
     const std::string interp = parse_choice(node.child("interpolation"), {"linear", "cubic"});
-    motion.interpolation = interp == "cubic" ? MotionSpec::Interpolation::kCubic
-                                             : MotionSpec::Interpolation::kLinear;
+    motion.interpolation =
+        interp == "cubic" ? MotionSpec::Interpolation::kCubic : MotionSpec::Interpolation::kLinear;
   }
   for (const ConfigNode& item : node.child_or_null("waypoints").items()) {
     item.expect_map();
@@ -108,7 +109,8 @@ MotionSpec load_motion(const ConfigNode& node) {
     const std::string axis =
         parse_choice(item.child("axis"), {"x", "y", "z", "roll", "pitch", "yaw"});
     const std::vector<std::string> axes = {"x", "y", "z", "roll", "pitch", "yaw"};
-    s.axis = static_cast<SinusoidSpec::Axis>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
+    s.axis =
+        static_cast<SinusoidSpec::Axis>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
     const bool angular = s.axis >= SinusoidSpec::Axis::kRoll;
     const std::string amplitude_key = angular ? "amplitude_deg" : "amplitude_m";
     s.amplitude = item.require<double>(amplitude_key);
@@ -138,7 +140,8 @@ void check_identifier(const ConfigNode& item, const std::string& key, const std:
   const bool ok = !name.empty() && name.find_first_not_of(
                                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                        "0123456789_-") == std::string::npos;
-  const std::string message = "names may hold only letters, digits, '_' and '-', got '" + name + "'";
+  const std::string message =
+      "names may hold only letters, digits, '_' and '-', got '" + name + "'";
   if (key.empty()) {
     if (!ok) item.fail(message);
   } else {
@@ -163,9 +166,9 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
   if (!scenario.materials.count(entity.material)) {
     std::vector<std::string> names;
     for (const auto& [name, unused] : scenario.materials) names.push_back(name);
-    item.child("material").fail("unknown material '" + entity.material + "'" +
-                                did_you_mean(entity.material, names) +
-                                "; define it under 'materials'");
+    item.child("material")
+        .fail("unknown material '" + entity.material + "'" + did_you_mean(entity.material, names) +
+              "; define it under 'materials'");
   }
   if (has_model) {
     entity.model = item.require<std::string>("model");
@@ -175,13 +178,14 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       item.child("model").fail("unknown model '" + entity.model + "'" +
-                               did_you_mean(entity.model, names) + "; built-in models: " +
-                               (known.empty() ? "(none)" : known));
+                               did_you_mean(entity.model, names) +
+                               "; built-in models: " + (known.empty() ? "(none)" : known));
     }
     for (const char* key : {"mass_kg", "velocity", "motion"}) {
       if (item.has(key)) {
-        item.child(key).fail(std::string("'") + key +
-                             "' is not used by model entities; the model's settings go under params");
+        item.child(key).fail(
+            std::string("'") + key +
+            "' is not used by model entities; the model's settings go under params");
       }
     }
     const ConfigNode params = item.child_or_null("params");
@@ -194,14 +198,16 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
     if (item.has("velocity")) {
       const ConfigNode velocity = item.child("velocity");
       velocity.expect_map();
-      entity.linear_velocity_mps = velocity.get<Eigen::Vector3d>("linear_mps", Eigen::Vector3d::Zero());
+      entity.linear_velocity_mps =
+          velocity.get<Eigen::Vector3d>("linear_mps", Eigen::Vector3d::Zero());
       entity.angular_velocity_radps =
           velocity.get<Eigen::Vector3d>("angular_radps", Eigen::Vector3d::Zero());
       velocity.reject_unknown_keys();
     }
     if (item.has("motion")) entity.motion = load_motion(item.child("motion"));
     if (item.has("params")) item.child("params").fail("'params' belongs to model entities only");
-    const bool moving = entity.linear_velocity_mps.squaredNorm() + entity.angular_velocity_radps.squaredNorm() > 0;
+    const bool moving =
+        entity.linear_velocity_mps.squaredNorm() + entity.angular_velocity_radps.squaredNorm() > 0;
     if (entity.shape->kind == ShapeSpec::Kind::kPlane) {
       item.check(entity.mass_kg == 0.0, "mass_kg", "a plane is always static: mass_kg must be 0");
       if (entity.motion) item.child("motion").fail("a plane is infinite and cannot be scripted");

@@ -9,10 +9,10 @@ namespace vtr {
 /// Where in the user's input a problem was found. line/column are 1-based; 0 when unknown
 /// (for example a value that came from --set).
 struct SourceLocation {
-  std::string file;      ///< file name as given by the user, or "<embedded:NAME>"
-  int line = 0;          ///< 1-based line, 0 = unknown
-  int column = 0;        ///< 1-based column, 0 = unknown
-  std::string origin;    ///< set when the value came from elsewhere, e.g. "--set physics.dt_s=0"
+  std::string file;    ///< file name as given by the user, or "<embedded:NAME>"
+  int line = 0;        ///< 1-based line, 0 = unknown
+  int column = 0;      ///< 1-based column, 0 = unknown
+  std::string origin;  ///< set when the value came from elsewhere, e.g. "--set physics.dt_s=0"
 };
 
 /// Bad user input: a scenario, a CLI argument or an asset file. what() reads

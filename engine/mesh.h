@@ -11,8 +11,8 @@ namespace vtr {
 
 /// Indexed triangle mesh in the body frame (x forward, y left, z up), metres.
 struct TriangleMesh {
-  std::vector<Eigen::Vector3f> positions_m;            ///< vertex positions, metres
-  std::vector<std::array<std::uint32_t, 3>> triangles; ///< counter-clockwise vertex indices
+  std::vector<Eigen::Vector3f> positions_m;             ///< vertex positions, metres
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise vertex indices
 
   /// Axis-aligned bounds of the vertices; both zero for an empty mesh.
   Eigen::Vector3f bounds_min() const;

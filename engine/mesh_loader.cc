@@ -24,7 +24,8 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -41,8 +42,8 @@ Eigen::Matrix4d gltf_node_transform(const tinygltf::Node& node) {
     t.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
   }
   if (node.rotation.size() == 4) {  // glTF order: x, y, z, w
-    t.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1],
-                                node.rotation[2]));
+    t.rotate(
+        Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
   }
   if (node.scale.size() == 3) t.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
   return t.matrix();
@@ -59,21 +60,24 @@ class AccessorReader {
     accessor_ = &model.accessors[static_cast<std::size_t>(accessor_index)];
     if (accessor_->bufferView < 0 ||
         accessor_->bufferView >= static_cast<int>(model.bufferViews.size())) {
-      mesh_error(path, key_path, "glTF accessor without a valid bufferView (sparse data unsupported)");
+      mesh_error(path, key_path,
+                 "glTF accessor without a valid bufferView (sparse data unsupported)");
     }
-    const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(accessor_->bufferView)];
+    const tinygltf::BufferView& view =
+        model.bufferViews[static_cast<std::size_t>(accessor_->bufferView)];
     if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
       mesh_error(path, key_path, "glTF bufferView refers to a missing buffer");
     }
     const tinygltf::Buffer& buffer = model.buffers[static_cast<std::size_t>(view.buffer)];
-    component_size_ = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(
-        static_cast<std::uint32_t>(accessor_->componentType)));
-    components_ = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(
-        static_cast<std::uint32_t>(accessor_->type)));
+    component_size_ = static_cast<std::size_t>(
+        tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor_->componentType)));
+    components_ = static_cast<std::size_t>(
+        tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor_->type)));
     stride_ = view.byteStride ? view.byteStride : component_size_ * components_;
     const std::size_t offset = view.byteOffset + accessor_->byteOffset;
-    const std::size_t needed =
-        accessor_->count == 0 ? 0 : offset + stride_ * (accessor_->count - 1) + component_size_ * components_;
+    const std::size_t needed = accessor_->count == 0 ? 0
+                                                     : offset + stride_ * (accessor_->count - 1) +
+                                                           component_size_ * components_;
     if (component_size_ == 0 || components_ == 0 || needed > buffer.data.size() ||
         needed > view.byteOffset + view.byteLength + accessor_->byteOffset) {
       mesh_error(path, key_path, "glTF accessor reads past the end of its buffer");
@@ -87,13 +91,32 @@ class AccessorReader {
   double component(std::size_t element, std::size_t c) const {
     const unsigned char* p = data_ + element * stride_ + c * component_size_;
     switch (accessor_->componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-      case TINYGLTF_COMPONENT_TYPE_BYTE: return static_cast<std::int8_t>(*p);
-      default: return 0.0;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return *p;
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return static_cast<std::int8_t>(*p);
+      default:
+        return 0.0;
     }
   }
 
@@ -124,8 +147,10 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
   const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(node_index)];
   const Eigen::Matrix4d world = parent * gltf_node_transform(node);
   if (node.mesh >= 0) {
-    if (node.mesh >= static_cast<int>(model.meshes.size())) mesh_error(path, key_path, "glTF node refers to a missing mesh");
-    for (const tinygltf::Primitive& primitive : model.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+    if (node.mesh >= static_cast<int>(model.meshes.size()))
+      mesh_error(path, key_path, "glTF node refers to a missing mesh");
+    for (const tinygltf::Primitive& primitive :
+         model.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
       if (primitive.mode != TINYGLTF_MODE_TRIANGLES) continue;
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) continue;
@@ -144,18 +169,22 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
           indices.push_back(static_cast<std::uint32_t>(index_reader.component(i, 0)));
         }
       } else {
-        for (std::size_t i = 0; i < positions.count(); ++i) indices.push_back(static_cast<std::uint32_t>(i));
+        for (std::size_t i = 0; i < positions.count(); ++i)
+          indices.push_back(static_cast<std::uint32_t>(i));
       }
-      if (indices.size() % 3 != 0) mesh_error(path, key_path, "glTF triangle index count is not a multiple of 3");
+      if (indices.size() % 3 != 0)
+        mesh_error(path, key_path, "glTF triangle index count is not a multiple of 3");
       for (std::size_t i = 0; i < indices.size(); i += 3) {
         for (std::size_t k = 0; k < 3; ++k) {
-          if (indices[i + k] >= positions.count()) mesh_error(path, key_path, "glTF index out of range");
+          if (indices[i + k] >= positions.count())
+            mesh_error(path, key_path, "glTF index out of range");
         }
         out.triangles.push_back({base + indices[i], base + indices[i + 1], base + indices[i + 2]});
       }
     }
   }
-  for (int child : node.children) append_gltf_node(model, child, world, depth + 1, out, path, key_path);
+  for (int child : node.children)
+    append_gltf_node(model, child, world, depth + 1, out, path, key_path);
 }
 
 TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
@@ -171,7 +200,8 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
   std::vector<int> roots;
   if (!model.scenes.empty()) {
     const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
-    if (scene >= static_cast<int>(model.scenes.size())) mesh_error(path, key_path, "glTF default scene missing");
+    if (scene >= static_cast<int>(model.scenes.size()))
+      mesh_error(path, key_path, "glTF default scene missing");
     roots = model.scenes[static_cast<std::size_t>(scene)].nodes;
   } else {
     for (int i = 0; i < static_cast<int>(model.nodes.size()); ++i) roots.push_back(i);
@@ -182,11 +212,13 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
 
 TriangleMesh load_with_assimp(const std::string& path, const std::string& key_path) {
   Assimp::Importer importer;
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_SortByPType);
-  if (scene == nullptr) mesh_error(path, key_path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (scene == nullptr)
+    mesh_error(path, key_path, std::string("cannot read mesh: ") + importer.GetErrorString());
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
@@ -199,7 +231,8 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+      mesh.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
   return mesh;
@@ -225,11 +258,13 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
                             const std::string& key_path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) mesh_error(path, key_path, "mesh file not found");
-  if (!std::filesystem::is_regular_file(path, ec)) mesh_error(path, key_path, "mesh path is not a regular file");
-  if (!std::ifstream(path, std::ios::binary).good()) mesh_error(path, key_path, "mesh file is not readable");
+  if (!std::filesystem::is_regular_file(path, ec))
+    mesh_error(path, key_path, "mesh path is not a regular file");
+  if (!std::ifstream(path, std::ios::binary).good())
+    mesh_error(path, key_path, "mesh file is not readable");
   const std::string ext = lower_extension(path);
   TriangleMesh mesh = (ext == ".gltf" || ext == ".glb") ? load_gltf(path, key_path)
-                                                         : load_with_assimp(path, key_path);
+                                                        : load_with_assimp(path, key_path);
   if (mesh.triangles.empty()) mesh_error(path, key_path, "mesh holds no triangles");
   const Eigen::Vector3f s = scale.cast<float>();
   for (auto& p : mesh.positions_m) p = p.cwiseProduct(s);

@@ -70,8 +70,8 @@ Eigen::Quaterniond KinematicTrajectory::orientation_at(double t_s) const {
   for (const auto& sinusoid : motion_.sinusoids) {
     const int axis = static_cast<int>(sinusoid.axis) - static_cast<int>(SinusoidSpec::Axis::kRoll);
     if (axis < 0) continue;
-    offset_deg[axis] += sinusoid.amplitude *
-                        std::sin(kTwoPi * sinusoid.frequency_hz * t_s + deg_to_rad(sinusoid.phase_deg));
+    offset_deg[axis] += sinusoid.amplitude * std::sin(kTwoPi * sinusoid.frequency_hz * t_s +
+                                                      deg_to_rad(sinusoid.phase_deg));
   }
   return (path_orientation(t_s) * quaternion_from_rpy_deg(offset_deg)).normalized();
 }

@@ -9,10 +9,10 @@ namespace vtr {
 
 /// Pose and velocity of a scripted body at one instant, world frame.
 struct KinematicState {
-  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();               ///< position, metres
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();      ///< orientation
-  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();             ///< linear velocity, m/s
-  Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();           ///< angular velocity, rad/s
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();           ///< position, metres
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< orientation
+  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();         ///< linear velocity, m/s
+  Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();       ///< angular velocity, rad/s
 };
 
 /// A scripted trajectory. Positions interpolate linearly or with a C1 cubic Hermite spline whose

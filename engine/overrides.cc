@@ -58,14 +58,16 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& settings,
           YAML::Node item = current[k];
           const bool named = item.IsMap() && item["name"] && item["name"].IsScalar();
           if (named) names.push_back(item["name"].Scalar());
-          if ((named && item["name"].Scalar() == part) || (is_index(part) && std::stoul(part) == k)) {
+          if ((named && item["name"].Scalar() == part) ||
+              (is_index(part) && std::stoul(part) == k)) {
             found.reset(item);
             have_item = true;
             break;
           }
         }
         if (!have_item) {
-          throw InputError(loc, walked, "no list item named '" + part + "'" + did_you_mean(part, names));
+          throw InputError(loc, walked,
+                           "no list item named '" + part + "'" + did_you_mean(part, names));
         }
         if (last) {
           throw InputError(loc, walked, "cannot replace a whole list item; set its keys instead");
@@ -77,8 +79,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& settings,
         if (current.IsNull()) {
           current = YAML::Node(YAML::NodeType::Map);
         } else {
-          throw InputError(loc, walked, "cannot descend into a " +
-                                            std::string(current.IsScalar() ? "scalar" : "value"));
+          throw InputError(
+              loc, walked,
+              "cannot descend into a " + std::string(current.IsScalar() ? "scalar" : "value"));
         }
       }
       if (last) {

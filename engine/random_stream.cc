@@ -23,9 +23,13 @@ std::uint64_t derive_stream_seed(std::uint64_t root_seed, std::string_view name)
 RandomStream::RandomStream(std::uint64_t root_seed, std::string_view name)
     : engine_(derive_stream_seed(root_seed, name)) {}
 
-double RandomStream::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+double RandomStream::uniform() {
+  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+}
 
-double RandomStream::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+double RandomStream::uniform(double lo, double hi) {
+  return lo + (hi - lo) * uniform();
+}
 
 double RandomStream::normal() {
   if (has_spare_) {
@@ -42,6 +46,8 @@ double RandomStream::normal() {
   return radius * std::cos(angle);
 }
 
-double RandomStream::normal(double mean, double sigma) { return mean + sigma * normal(); }
+double RandomStream::normal(double mean, double sigma) {
+  return mean + sigma * normal();
+}
 
 }  // namespace vtr

@@ -7,7 +7,9 @@
 
 namespace vtr {
 
-const char* vtr_version() { return VTR_VERSION; }
+const char* vtr_version() {
+  return VTR_VERSION;
+}
 
 RunRecorder::RunRecorder(const std::string& run_dir, const Scenario& scenario, const World& world)
     : run_dir_(run_dir),
@@ -21,7 +23,8 @@ RunRecorder::RunRecorder(const std::string& run_dir, const Scenario& scenario, c
     if (world.body_kind(i) == BodyKind::kStatic) continue;
     recorded_bodies_.push_back(i);
     const std::string& b = world.body_name(i);
-    for (const char* column : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "vx_mps", "vy_mps", "vz_mps"}) {
+    for (const char* column :
+         {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "vx_mps", "vy_mps", "vz_mps"}) {
       out << ',' << b << '.' << column;
     }
   }
@@ -35,8 +38,9 @@ void RunRecorder::record_truth(const World& world) {
     const BodyState s = world.state(i);
     Eigen::Quaterniond q = s.q_WB.normalized();
     if (q.w() < 0) q.coeffs() *= -1.0;  // one sign per orientation: qw >= 0
-    const double values[] = {s.p_WB_m.x(), s.p_WB_m.y(), s.p_WB_m.z(), q.w(), q.x(), q.y(), q.z(),
-                             s.v_WB_mps.x(), s.v_WB_mps.y(), s.v_WB_mps.z()};
+    const double values[] = {s.p_WB_m.x(),   s.p_WB_m.y(),  s.p_WB_m.z(), q.w(),
+                             q.x(),          q.y(),         q.z(),        s.v_WB_mps.x(),
+                             s.v_WB_mps.y(), s.v_WB_mps.z()};
     for (const double v : values) out << ',' << format_number(v);
   }
   out << '\n';

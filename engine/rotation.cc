@@ -12,7 +12,8 @@ Eigen::Quaterniond quaternion_from_rpy_deg(const Eigen::Vector3d& rpy_deg) {
   return quaternion_from_rpy(rpy_deg * deg_to_rad(1.0));
 }
 
-Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_deg) {
+Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m,
+                                        const Eigen::Vector3d& rpy_deg) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = quaternion_from_rpy_deg(rpy_deg).toRotationMatrix();
   X.translation() = xyz_m;

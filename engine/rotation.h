@@ -6,9 +6,13 @@
 namespace vtr {
 
 /// Degrees -> radians.
-constexpr double deg_to_rad(double deg) { return deg * 0.017453292519943295; }
+constexpr double deg_to_rad(double deg) {
+  return deg * 0.017453292519943295;
+}
 /// Radians -> degrees.
-constexpr double rad_to_deg(double rad) { return rad * 57.29577951308232; }
+constexpr double rad_to_deg(double rad) {
+  return rad * 57.29577951308232;
+}
 
 /// Orientation from roll, pitch, yaw in radians: R = Rz(yaw) * Ry(pitch) * Rx(roll) (REP-103).
 Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy_rad);
@@ -17,6 +21,7 @@ Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy_rad);
 Eigen::Quaterniond quaternion_from_rpy_deg(const Eigen::Vector3d& rpy_deg);
 
 /// Pose from a position (metres) and roll-pitch-yaw (degrees).
-Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_deg);
+Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m,
+                                        const Eigen::Vector3d& rpy_deg);
 
 }  // namespace vtr

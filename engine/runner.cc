@@ -14,7 +14,8 @@ namespace vtr {
 namespace {
 
 std::string format_vector(const Eigen::Vector3d& v) {
-  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) +
+         "]";
 }
 
 // Throws RunFailure when a moving body holds NaN/Inf or has left the world bounds.
@@ -25,7 +26,8 @@ void check_world_health(const World& world, const WorldSpec& bounds) {
     const bool finite = s.p_WB_m.allFinite() && s.q_WB.coeffs().allFinite() &&
                         s.v_WB_mps.allFinite() && s.w_WB_radps.allFinite();
     if (!finite) {
-      throw RunFailure("body '" + world.body_name(i) + "' has a non-finite state (NaN/Inf) at t = " +
+      throw RunFailure("body '" + world.body_name(i) +
+                       "' has a non-finite state (NaN/Inf) at t = " +
                        format_number(world.time_s()) + " s: physics blew up");
     }
     const bool inside = (s.p_WB_m.array() >= bounds.bounds_min_m.array()).all() &&
@@ -68,8 +70,10 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   spawn_entities(scenario, extensions, world);
   RunRecorder recorder(options.run_dir, scenario, world);
   recorder.record_event(0.0, "run_start",
-                        {{"scenario", scenario.name}, {"seed", scenario.seed},
-                         {"steps", scenario.step_count()}, {"bodies", world.body_count()}});
+                        {{"scenario", scenario.name},
+                         {"seed", scenario.seed},
+                         {"steps", scenario.step_count()},
+                         {"bodies", world.body_count()}});
 
   RunSummary summary;
   const std::int64_t total = scenario.step_count();

@@ -13,8 +13,8 @@ namespace vtr {
 
 /// How to run.
 struct RunOptions {
-  std::string run_dir;                       ///< created if missing; must not hold a finished run
-  const std::atomic<bool>* stop = nullptr;   ///< set (e.g. by SIGINT) to end the run early
+  std::string run_dir;                      ///< created if missing; must not hold a finished run
+  const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to end the run early
   std::function<void(std::int64_t step, std::int64_t total)> progress;  ///< optional, every ~1 %
 };
 

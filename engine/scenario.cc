@@ -6,24 +6,36 @@ namespace vtr {
 
 const char* shape_kind_name(ShapeSpec::Kind kind) {
   switch (kind) {
-    case ShapeSpec::Kind::kBox: return "box";
-    case ShapeSpec::Kind::kSphere: return "sphere";
-    case ShapeSpec::Kind::kCylinder: return "cylinder";
-    case ShapeSpec::Kind::kAnnulus: return "annulus";
-    case ShapeSpec::Kind::kPlane: return "plane";
-    case ShapeSpec::Kind::kMesh: return "mesh";
+    case ShapeSpec::Kind::kBox:
+      return "box";
+    case ShapeSpec::Kind::kSphere:
+      return "sphere";
+    case ShapeSpec::Kind::kCylinder:
+      return "cylinder";
+    case ShapeSpec::Kind::kAnnulus:
+      return "annulus";
+    case ShapeSpec::Kind::kPlane:
+      return "plane";
+    case ShapeSpec::Kind::kMesh:
+      return "mesh";
   }
   return "?";
 }
 
 const char* sinusoid_axis_name(SinusoidSpec::Axis axis) {
   switch (axis) {
-    case SinusoidSpec::Axis::kX: return "x";
-    case SinusoidSpec::Axis::kY: return "y";
-    case SinusoidSpec::Axis::kZ: return "z";
-    case SinusoidSpec::Axis::kRoll: return "roll";
-    case SinusoidSpec::Axis::kPitch: return "pitch";
-    case SinusoidSpec::Axis::kYaw: return "yaw";
+    case SinusoidSpec::Axis::kX:
+      return "x";
+    case SinusoidSpec::Axis::kY:
+      return "y";
+    case SinusoidSpec::Axis::kZ:
+      return "z";
+    case SinusoidSpec::Axis::kRoll:
+      return "roll";
+    case SinusoidSpec::Axis::kPitch:
+      return "pitch";
+    case SinusoidSpec::Axis::kYaw:
+      return "yaw";
   }
   return "?";
 }

@@ -24,8 +24,8 @@ struct PoseSpec {
 
 /// Fixed-step integration settings.
 struct PhysicsSpec {
-  double dt_s = 0.002;   ///< control / recording step, seconds (> 0)
-  int substeps = 1;      ///< Bullet steps per dt_s (>= 1)
+  double dt_s = 0.002;                               ///< control / recording step, seconds (> 0)
+  int substeps = 1;                                  ///< Bullet steps per dt_s (>= 1)
   Eigen::Vector3d gravity_mps2{0.0, 0.0, -9.80665};  ///< gravity in the world frame, m/s^2
 };
 
@@ -53,26 +53,26 @@ struct EnvironmentSpec {
 
 /// Surface properties used by physics (friction, restitution) and sensors (the rest).
 struct MaterialSpec {
-  double reflectivity = 0.5;        ///< diffuse reflectance at the LiDAR wavelength, 0..1
-  bool retroreflective = false;     ///< retro-reflective tape or paint
+  double reflectivity = 0.5;                 ///< diffuse reflectance at the LiDAR wavelength, 0..1
+  bool retroreflective = false;              ///< retro-reflective tape or paint
   Eigen::Vector3d color_rgb{0.7, 0.7, 0.7};  ///< linear RGB albedo, 0..1 each
-  double emissivity = 0.9;          ///< thermal emissivity, 0..1
-  double temperature_k = 293.15;    ///< surface temperature, kelvin
-  double friction = 0.5;            ///< Coulomb friction coefficient (>= 0)
-  double restitution = 0.0;         ///< coefficient of restitution, 0..1
+  double emissivity = 0.9;                   ///< thermal emissivity, 0..1
+  double temperature_k = 293.15;             ///< surface temperature, kelvin
+  double friction = 0.5;                     ///< Coulomb friction coefficient (>= 0)
+  double restitution = 0.0;                  ///< coefficient of restitution, 0..1
 };
 
 /// Geometric primitive or mesh of a single-body entity. Unused fields keep their defaults.
 struct ShapeSpec {
   enum class Kind { kBox, kSphere, kCylinder, kAnnulus, kPlane, kMesh };
   Kind kind = Kind::kBox;
-  Eigen::Vector3d size_m{1.0, 1.0, 1.0};  ///< box edge lengths, metres
-  double radius_m = 0.5;          ///< sphere / cylinder radius, metres
-  double length_m = 1.0;          ///< cylinder length along the body z axis, metres
-  double inner_radius_m = 0.25;   ///< annulus hole radius, metres
-  double outer_radius_m = 0.5;    ///< annulus outer radius, metres
-  double thickness_m = 0.05;      ///< annulus thickness along z, metres
-  std::string mesh_file;          ///< mesh path, absolute after loading
+  Eigen::Vector3d size_m{1.0, 1.0, 1.0};      ///< box edge lengths, metres
+  double radius_m = 0.5;                      ///< sphere / cylinder radius, metres
+  double length_m = 1.0;                      ///< cylinder length along the body z axis, metres
+  double inner_radius_m = 0.25;               ///< annulus hole radius, metres
+  double outer_radius_m = 0.5;                ///< annulus outer radius, metres
+  double thickness_m = 0.05;                  ///< annulus thickness along z, metres
+  std::string mesh_file;                      ///< mesh path, absolute after loading
   Eigen::Vector3d mesh_scale{1.0, 1.0, 1.0};  ///< per-axis scale applied to the mesh
   std::shared_ptr<const TriangleMesh> mesh;   ///< loaded mesh (kMesh only)
 };
@@ -82,18 +82,19 @@ const char* shape_kind_name(ShapeSpec::Kind kind);
 
 /// One timed pose of a scripted trajectory.
 struct WaypointSpec {
-  double t_s = 0.0;                                    ///< time, seconds
-  Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();     ///< position in the world, metres
-  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();   ///< orientation, degrees
+  double t_s = 0.0;                                   ///< time, seconds
+  Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();    ///< position in the world, metres
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< orientation, degrees
 };
 
 /// A sinusoidal offset added on one axis: amplitude * sin(2 pi f t + phase).
 struct SinusoidSpec {
   enum class Axis { kX, kY, kZ, kRoll, kPitch, kYaw };
   Axis axis = Axis::kX;
-  double amplitude = 0.0;    ///< metres for x/y/z, degrees for roll/pitch/yaw (YAML: amplitude_m / amplitude_deg)
-  double frequency_hz = 0.0; ///< Hz (>= 0)
-  double phase_deg = 0.0;    ///< degrees
+  double amplitude =
+      0.0;  ///< metres for x/y/z, degrees for roll/pitch/yaw (YAML: amplitude_m / amplitude_deg)
+  double frequency_hz = 0.0;  ///< Hz (>= 0)
+  double phase_deg = 0.0;     ///< degrees
 };
 
 /// Name of a sinusoid axis as written in YAML ("x", ..., "yaw").
@@ -110,16 +111,16 @@ struct MotionSpec {
 
 /// One thing in the world: a shape-based rigid body or a built-in model.
 struct EntitySpec {
-  std::string name;                     ///< unique among entities
-  std::optional<ShapeSpec> shape;       ///< set for shape entities
-  std::string model;                    ///< built-in model type, set for model entities
-  YAML::Node params;                    ///< the model's parameters, every default resolved
-  PoseSpec pose;                        ///< initial pose
-  double mass_kg = 0.0;                 ///< 0 = static
-  std::string material = "default";     ///< key into Scenario::materials
-  Eigen::Vector3d linear_velocity_mps = Eigen::Vector3d::Zero();    ///< initial, world frame
-  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero(); ///< initial, world frame
-  std::optional<MotionSpec> motion;     ///< set for scripted (kinematic) entities
+  std::string name;                  ///< unique among entities
+  std::optional<ShapeSpec> shape;    ///< set for shape entities
+  std::string model;                 ///< built-in model type, set for model entities
+  YAML::Node params;                 ///< the model's parameters, every default resolved
+  PoseSpec pose;                     ///< initial pose
+  double mass_kg = 0.0;              ///< 0 = static
+  std::string material = "default";  ///< key into Scenario::materials
+  Eigen::Vector3d linear_velocity_mps = Eigen::Vector3d::Zero();     ///< initial, world frame
+  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();  ///< initial, world frame
+  std::optional<MotionSpec> motion;  ///< set for scripted (kinematic) entities
 };
 
 /// A sensor entry: common keys here; the type's own keys, resolved, in `params`.
@@ -145,8 +146,8 @@ struct RecordSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  std::uint64_t seed = 1;            ///< root seed of every random stream
-  double duration_s = 10.0;          ///< simulated time, seconds
+  std::uint64_t seed = 1;    ///< root seed of every random stream
+  double duration_s = 10.0;  ///< simulated time, seconds
   PhysicsSpec physics;
   WorldSpec world;
   EnvironmentSpec environment;
@@ -155,7 +156,7 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
   std::vector<PipelineSpec> pipelines;
   RecordSpec record;
-  std::string source_file;           ///< where it was loaded from (for messages)
+  std::string source_file;  ///< where it was loaded from (for messages)
 
   /// Number of physics steps of the whole run.
   std::int64_t step_count() const;

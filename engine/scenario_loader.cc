@@ -13,7 +13,8 @@ namespace vtr {
 namespace {
 
 void check_unit_interval(const ConfigNode& node, const std::string& key, double value) {
-  node.check(value >= 0.0 && value <= 1.0, key, "must be within [0, 1], got " + std::to_string(value));
+  node.check(value >= 0.0 && value <= 1.0, key,
+             "must be within [0, 1], got " + std::to_string(value));
 }
 
 MaterialSpec load_material(const ConfigNode& node, const MaterialSpec& base) {
@@ -74,7 +75,8 @@ EnvironmentSpec load_environment(const ConfigNode& node) {
   atmosphere.reject_unknown_keys();
   const ConfigNode turbulence = node.child_or_null("turbulence");
   turbulence.expect_map();
-  if (turbulence.has("model")) e.turbulence.model = parse_choice(turbulence.child("model"), {"none"});
+  if (turbulence.has("model"))
+    e.turbulence.model = parse_choice(turbulence.child("model"), {"none"});
   turbulence.reject_unknown_keys();
   node.reject_unknown_keys();
   return e;
@@ -86,9 +88,10 @@ RecordSpec load_record(const ConfigNode& node, const PhysicsSpec& physics) {
   r.truth_rate_hz = node.get<double>("truth_rate_hz", r.truth_rate_hz);
   node.check(r.truth_rate_hz > 0.0, "truth_rate_hz", "must be > 0");
   const double steps_per_row = 1.0 / (r.truth_rate_hz * physics.dt_s);
-  node.check(steps_per_row >= 1.0 - 1e-9 && std::abs(steps_per_row - std::round(steps_per_row)) < 1e-6,
-             "truth_rate_hz",
-             "must divide the physics rate 1/dt_s = " + std::to_string(1.0 / physics.dt_s) + " Hz");
+  node.check(
+      steps_per_row >= 1.0 - 1e-9 && std::abs(steps_per_row - std::round(steps_per_row)) < 1e-6,
+      "truth_rate_hz",
+      "must divide the physics rate 1/dt_s = " + std::to_string(1.0 / physics.dt_s) + " Hz");
   node.reject_unknown_keys();
   return r;
 }
@@ -113,8 +116,8 @@ void load_components(const ConfigNode& list, const TypeRegistry<ComponentType>& 
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       item.child("type").fail(std::string("unknown ") + what + " type '" + spec.type + "'" +
-                              did_you_mean(spec.type, names) + "; available: " +
-                              (known.empty() ? "(none built in yet)" : known));
+                              did_you_mean(spec.type, names) +
+                              "; available: " + (known.empty() ? "(none built in yet)" : known));
     }
     spec.params = type->resolve(item, scenario);
     item.reject_unknown_keys();
@@ -169,7 +172,8 @@ std::string parse_choice(const ConfigNode& node, const std::vector<std::string>&
   }
   std::string list;
   for (const auto& option : options) list += (list.empty() ? "" : ", ") + option;
-  node.fail("unknown value '" + value + "'" + did_you_mean(value, options) + "; expected one of: " + list);
+  node.fail("unknown value '" + value + "'" + did_you_mean(value, options) +
+            "; expected one of: " + list);
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& file_label,
@@ -189,8 +193,9 @@ Scenario load_scenario_file(const std::string& path, const ScenarioOverrides& ov
   if (!in || std::filesystem::is_directory(path, ec)) {
     SourceLocation loc;
     loc.file = path;
-    throw InputError(loc, "", std::filesystem::exists(path, ec) ? "cannot read the scenario file"
-                                                                : "scenario file not found");
+    throw InputError(loc, "",
+                     std::filesystem::exists(path, ec) ? "cannot read the scenario file"
+                                                       : "scenario file not found");
   }
   std::stringstream buffer;
   buffer << in.rdbuf();

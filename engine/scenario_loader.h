@@ -13,8 +13,8 @@ namespace vtr {
 
 /// Command-line changes applied before validation.
 struct ScenarioOverrides {
-  std::vector<std::string> set;        ///< "dotted.path=YAML value" (see apply_overrides)
-  std::optional<std::uint64_t> seed;   ///< replaces the scenario's seed
+  std::vector<std::string> set;       ///< "dotted.path=YAML value" (see apply_overrides)
+  std::optional<std::uint64_t> seed;  ///< replaces the scenario's seed
 };
 
 /// Reads, overrides and validates a scenario file. Relative mesh paths resolve against the file's

@@ -98,7 +98,8 @@ void emit_entity(YAML::Emitter& out, const EntitySpec& e) {
   } else {
     out << YAML::Key << "model" << YAML::Value << e.model;
     out << YAML::Key << "params" << YAML::Value
-        << (e.params.IsDefined() && !e.params.IsNull() ? e.params : YAML::Node(YAML::NodeType::Map));
+        << (e.params.IsDefined() && !e.params.IsNull() ? e.params
+                                                       : YAML::Node(YAML::NodeType::Map));
   }
   emit_pose(out, e.pose);
   out << YAML::Key << "material" << YAML::Value << e.material;
@@ -133,7 +134,9 @@ void emit_components(YAML::Emitter& out, const char* key, const std::vector<Spec
 
 }  // namespace
 
-YAML::Node number_node(double value) { return YAML::Node(format_number(value)); }
+YAML::Node number_node(double value) {
+  return YAML::Node(format_number(value));
+}
 
 YAML::Node vector_node(const Eigen::Vector3d& v) {
   YAML::Node node(YAML::NodeType::Sequence);
@@ -163,8 +166,8 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << YAML::EndMap << YAML::EndMap;
   out << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "atmosphere" << YAML::Value << YAML::BeginMap << YAML::Key
-      << "extinction_per_km" << YAML::Value << format_number(s.environment.atmosphere.extinction_per_km)
-      << YAML::EndMap;
+      << "extinction_per_km" << YAML::Value
+      << format_number(s.environment.atmosphere.extinction_per_km) << YAML::EndMap;
   out << YAML::Key << "turbulence" << YAML::Value << YAML::BeginMap << YAML::Key << "model"
       << YAML::Value << s.environment.turbulence.model << YAML::EndMap;
   out << YAML::EndMap;

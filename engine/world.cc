@@ -14,9 +14,8 @@ World::World(const PhysicsSpec& physics)
       dispatcher_(std::make_unique<btCollisionDispatcher>(collision_configuration_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
-      dynamics_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                          solver_.get(),
-                                                          collision_configuration_.get())) {
+      dynamics_(std::make_unique<btDiscreteDynamicsWorld>(
+          dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get())) {
   dynamics_->setGravity(to_bt(physics_.gravity_mps2));
 }
 
@@ -90,7 +89,9 @@ void World::add_substep_callback(SubstepCallback callback) {
   callbacks_.push_back(std::move(callback));
 }
 
-double World::time_s() const { return static_cast<double>(steps_) * physics_.dt_s; }
+double World::time_s() const {
+  return static_cast<double>(steps_) * physics_.dt_s;
+}
 
 void World::drive_kinematic_bodies(double t_s) {
   for (Body& body : bodies_) {

@@ -37,22 +37,22 @@ struct BodySpec {
   std::string name;                   ///< unique; multi-body models use "entity/part"
   btCollisionShape* shape = nullptr;  ///< owned by the world (see World::own_shape)
   BodyKind kind = BodyKind::kStatic;
-  double mass_kg = 0.0;               ///< > 0 for dynamic bodies
+  double mass_kg = 0.0;                         ///< > 0 for dynamic bodies
   std::optional<Eigen::Vector3d> inertia_kgm2;  ///< principal inertia; from the shape if unset
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< initial pose
   Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();       ///< initial linear velocity
   Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();     ///< initial angular velocity
-  MaterialSpec material;              ///< friction and restitution are used here
-  std::string material_name = "default";  ///< kept for the sensors
+  MaterialSpec material;                          ///< friction and restitution are used here
+  std::string material_name = "default";          ///< kept for the sensors
   std::optional<KinematicTrajectory> trajectory;  ///< required for kinematic bodies
 };
 
 /// Pose and twist of a body, world frame.
 struct BodyState {
-  Eigen::Vector3d p_WB_m = Eigen::Vector3d::Zero();           ///< position, metres
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   ///< orientation
-  Eigen::Vector3d v_WB_mps = Eigen::Vector3d::Zero();         ///< linear velocity, m/s
-  Eigen::Vector3d w_WB_radps = Eigen::Vector3d::Zero();       ///< angular velocity, rad/s
+  Eigen::Vector3d p_WB_m = Eigen::Vector3d::Zero();          ///< position, metres
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< orientation
+  Eigen::Vector3d v_WB_mps = Eigen::Vector3d::Zero();        ///< linear velocity, m/s
+  Eigen::Vector3d w_WB_radps = Eigen::Vector3d::Zero();      ///< angular velocity, rad/s
 };
 
 /// Bullet discrete-dynamics world with fixed stepping. Not copyable.
@@ -81,9 +81,9 @@ class World {
   /// Advances the world by one dt_s (physics.substeps Bullet steps).
   void step();
 
-  double time_s() const;                          ///< simulated time, seconds
+  double time_s() const;                              ///< simulated time, seconds
   std::int64_t step_index() const { return steps_; }  ///< completed steps
-  double dt_s() const { return physics_.dt_s; }  ///< step length, seconds
+  double dt_s() const { return physics_.dt_s; }       ///< step length, seconds
 
   std::size_t body_count() const { return bodies_.size(); }
   const std::string& body_name(std::size_t index) const { return bodies_[index].name; }

@@ -24,8 +24,10 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   p.width_m = params.get<double>("width_m", p.width_m);
   p.height_m = params.get<double>("height_m", p.height_m);
   p.wall_thickness_m = params.get<double>("wall_thickness_m", p.wall_thickness_m);
-  for (const auto& [key, value] : {std::pair{"length_m", p.length_m}, {"width_m", p.width_m},
-                                   {"height_m", p.height_m}, {"wall_thickness_m", p.wall_thickness_m}}) {
+  for (const auto& [key, value] : {std::pair{"length_m", p.length_m},
+                                   {"width_m", p.width_m},
+                                   {"height_m", p.height_m},
+                                   {"wall_thickness_m", p.wall_thickness_m}}) {
     params.check(value > 0.0, key, "must be > 0 metres");
   }
   p.ceiling = params.get<bool>("ceiling", p.ceiling);

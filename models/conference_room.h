@@ -9,11 +9,11 @@ namespace vtr {
 
 /// Resolved parameters of a conference room. The entity pose places the centre of the floor.
 struct ConferenceRoomParams {
-  double length_m = 27.432;        ///< along body x, metres (90 ft, seed 000 Sec. 3)
-  double width_m = 13.4112;        ///< along body y, metres (44 ft)
-  double height_m = 3.0;           ///< floor to ceiling, metres
-  double wall_thickness_m = 0.2;   ///< metres
-  bool ceiling = false;            ///< add a ceiling slab
+  double length_m = 27.432;                ///< along body x, metres (90 ft, seed 000 Sec. 3)
+  double width_m = 13.4112;                ///< along body y, metres (44 ft)
+  double height_m = 3.0;                   ///< floor to ceiling, metres
+  double wall_thickness_m = 0.2;           ///< metres
+  bool ceiling = false;                    ///< add a ceiling slab
   std::string floor_material = "default";  ///< material of the floor (e.g. carpet)
   std::string wall_material = "default";   ///< material of walls and ceiling
 };

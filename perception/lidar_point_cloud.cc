@@ -7,7 +7,9 @@ namespace {
 
 // Signed offset of a pixel centre from the image centre, in pixels (seed 002 Eq. 4-5:
 // size/2 - index - 0.5, here with the sign of the optical axes: +x right, +y down).
-double centre_offset_px(int index, int size) { return index + 0.5 - size / 2.0; }
+double centre_offset_px(int index, int size) {
+  return index + 0.5 - size / 2.0;
+}
 
 }  // namespace
 
@@ -47,7 +49,7 @@ std::vector<Eigen::Vector3d> lidar_frame_to_points(const FlashLidarFrame& frame,
 
 Eigen::Vector3d seed002_point_from_forward_depth(double x_forward_m, double phi_rad,
                                                  double theta_rad) {
-  const double y = x_forward_m * std::tan(phi_rad);                                 // Eq. 6
+  const double y = x_forward_m * std::tan(phi_rad);                                     // Eq. 6
   const double z = std::sqrt(x_forward_m * x_forward_m + y * y) * std::tan(theta_rad);  // Eq. 7
   return {x_forward_m, y, z};
 }

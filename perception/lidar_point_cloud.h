@@ -10,7 +10,7 @@ namespace vtr {
 
 /// How pixel indices map to viewing directions.
 enum class LidarProjection {
-  kPinhole,     ///< perspective camera: tan(angle) linear in pixel offset (what a GL renderer draws)
+  kPinhole,  ///< perspective camera: tan(angle) linear in pixel offset (what a GL renderer draws)
   kEquiangular  ///< seed 002 Eq. 4-5: angle linear in pixel offset (fov / width per pixel)
 };
 

@@ -9,10 +9,10 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 
 packages=(
-  cmake ninja-build g++ pkg-config git
+  cmake ninja-build g++ pkg-config
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtinygltf-dev libstb-dev libassimp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  libgtest-dev libbenchmark-dev clang-format
 )
 
 missing=()
@@ -34,6 +34,11 @@ build_dir=${VTR_BUILD_DIR:-build/$preset}
 jobs=$(nproc)
 cmake --preset "$preset" -B "$build_dir" >&2
 cmake --build "$build_dir" -j "$jobs" >&2
+
+if [ "$preset" = asan ]; then
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+fi
 
 mode=${1:-build}
 shift || true

@@ -43,3 +43,12 @@ add_dependencies(determinism_test vtr)
 add_test(NAME flight_code_includes
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_flight_code_includes.cmake)
 set_tests_properties(flight_code_includes PROPERTIES LABELS dependency-rule)
+
+# Formatting follows the repository's .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+  set_tests_properties(clang_format PROPERTIES LABELS format)
+endif()

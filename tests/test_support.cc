@@ -37,8 +37,8 @@ std::string load_error(const std::string& yaml, const ScenarioOverrides& overrid
 
 std::string make_temp_dir(const std::string& tag) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("vtr-test-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("vtr-test-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -15,7 +15,8 @@ namespace {
 const std::string kMeshes = std::string(VTR_TEST_DATA_DIR) + "/meshes/";
 
 TEST(MeshLoader, GltfTetrahedronCountsAndAxes) {
-  const TriangleMesh mesh = load_mesh_file(kMeshes + "tetrahedron.gltf", Eigen::Vector3d::Ones(), "k");
+  const TriangleMesh mesh =
+      load_mesh_file(kMeshes + "tetrahedron.gltf", Eigen::Vector3d::Ones(), "k");
   EXPECT_EQ(mesh.positions_m.size(), 4u);
   EXPECT_EQ(mesh.triangles.size(), 4u);
   // The file's node moves the mesh +2 along glTF z (its "front"), which is vtr +x; the apex at

@@ -16,7 +16,8 @@ namespace {
 MotionSpec three_waypoints(MotionSpec::Interpolation interpolation) {
   MotionSpec m;
   m.interpolation = interpolation;
-  m.waypoints = {{0.0, {0, 0, 1}, {0, 0, 0}}, {2.0, {4, 2, 1}, {0, 0, 90}}, {5.0, {4, 8, 4}, {0, 0, 90}}};
+  m.waypoints = {
+      {0.0, {0, 0, 1}, {0, 0, 0}}, {2.0, {4, 2, 1}, {0, 0, 90}}, {5.0, {4, 8, 4}, {0, 0, 90}}};
   return m;
 }
 
@@ -45,7 +46,8 @@ TEST(Motion, CubicHitsWaypointsWithContinuousVelocity) {
     EXPECT_LT((traj.evaluate(w.t_s).p_W_m - w.xyz_m).norm(), 1e-12) << w.t_s;
   }
   // Interior tangent = (p2 - p0) / (t2 - t0); the two segments agree on it (C1).
-  const Eigen::Vector3d expected_tangent = (Eigen::Vector3d(4, 8, 4) - Eigen::Vector3d(0, 0, 1)) / 5.0;
+  const Eigen::Vector3d expected_tangent =
+      (Eigen::Vector3d(4, 8, 4) - Eigen::Vector3d(0, 0, 1)) / 5.0;
   EXPECT_LT((traj.evaluate(2.0 - 1e-9).v_W_mps - expected_tangent).norm(), 1e-6);
   EXPECT_LT((traj.evaluate(2.0 + 1e-9).v_W_mps - expected_tangent).norm(), 1e-6);
   // Ends start and stop at rest.
@@ -53,13 +55,15 @@ TEST(Motion, CubicHitsWaypointsWithContinuousVelocity) {
   EXPECT_LT(traj.evaluate(5.0 - 1e-9).v_W_mps.norm(), 1e-6);
   // Velocity is the derivative of position (central difference).
   const double t = 3.3, h = 1e-6;
-  const Eigen::Vector3d numeric = (traj.evaluate(t + h).p_W_m - traj.evaluate(t - h).p_W_m) / (2 * h);
+  const Eigen::Vector3d numeric =
+      (traj.evaluate(t + h).p_W_m - traj.evaluate(t - h).p_W_m) / (2 * h);
   EXPECT_LT((traj.evaluate(t).v_W_mps - numeric).norm(), 1e-6);
 }
 
 TEST(Motion, SinusoidsAddAnalyticOffsets) {
   MotionSpec m;
-  m.sinusoids = {{SinusoidSpec::Axis::kZ, 0.3, 0.5, 90.0}, {SinusoidSpec::Axis::kYaw, 10.0, 0.25, 0.0}};
+  m.sinusoids = {{SinusoidSpec::Axis::kZ, 0.3, 0.5, 90.0},
+                 {SinusoidSpec::Axis::kYaw, 10.0, 0.25, 0.0}};
   PoseSpec base;
   base.xyz_m = {1, 2, 3};
   const KinematicTrajectory traj(m, base);
@@ -71,7 +75,8 @@ TEST(Motion, SinusoidsAddAnalyticOffsets) {
   const double yaw = deg_to_rad(10.0) * std::sin(2 * M_PI * 0.25 * t);
   const Eigen::Vector3d x_axis = s.q_WB * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(std::atan2(x_axis.y(), x_axis.x()), yaw, 1e-9);
-  EXPECT_NEAR(s.w_W_radps.z(), deg_to_rad(10.0) * 2 * M_PI * 0.25 * std::cos(2 * M_PI * 0.25 * t), 1e-6);
+  EXPECT_NEAR(s.w_W_radps.z(), deg_to_rad(10.0) * 2 * M_PI * 0.25 * std::cos(2 * M_PI * 0.25 * t),
+              1e-6);
 }
 
 TEST(Motion, KinematicBodyInWorldHitsWaypointsAndPushesDynamicBodies) {

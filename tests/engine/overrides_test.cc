@@ -23,8 +23,9 @@ entities:
 
 TEST(Overrides, DottedPathsAndNamedListItems) {
   ScenarioOverrides o;
-  o.set = {"entities.drogue.pose.xyz_m=[0,0,1.5]", "physics.dt_s=0.001", "materials.floor.friction=0.3",
-           "entities.drogue.shape.annulus.thickness_m=0.07", "description=overridden text"};
+  o.set = {"entities.drogue.pose.xyz_m=[0,0,1.5]", "physics.dt_s=0.001",
+           "materials.floor.friction=0.3", "entities.drogue.shape.annulus.thickness_m=0.07",
+           "description=overridden text"};
   o.seed = 42;
   const Scenario s = test::load_text(kScenario, o);
   EXPECT_TRUE(s.entities[1].pose.xyz_m.isApprox(Eigen::Vector3d(0, 0, 1.5)));
@@ -36,10 +37,14 @@ TEST(Overrides, DottedPathsAndNamedListItems) {
 }
 
 TEST(Overrides, RawTreeAddressesSensorsByName) {
-  YAML::Node root = YAML::Load("sensors:\n  - {name: cam, fov_deg: 30}\n  - {name: lidar, fov_deg: 30}\n");
+  YAML::Node root =
+      YAML::Load("sensors:\n  - {name: cam, fov_deg: 30}\n  - {name: lidar, fov_deg: 30}\n");
   ConfigDocument doc;
   doc.file = "raw.yaml";
-  apply_overrides(root, {"sensors.lidar.fov_deg=9", "sensors.lidar.noise.range_sigma_m=0.2", "sensors.0.fov_deg=50"}, doc);
+  apply_overrides(
+      root,
+      {"sensors.lidar.fov_deg=9", "sensors.lidar.noise.range_sigma_m=0.2", "sensors.0.fov_deg=50"},
+      doc);
   EXPECT_EQ(root["sensors"][1]["fov_deg"].as<double>(), 9.0);
   EXPECT_EQ(root["sensors"][1]["noise"]["range_sigma_m"].as<double>(), 0.2);
   EXPECT_EQ(root["sensors"][0]["fov_deg"].as<double>(), 50.0);
@@ -56,7 +61,9 @@ TEST(Overrides, ErrorsNameTheSetting) {
   ScenarioOverrides missing_item;
   missing_item.set = {"entities.drouge.mass_kg=3"};
   const std::string m2 = test::load_error(kScenario, missing_item);
-  EXPECT_NE(m2.find("entities.drouge: no list item named 'drouge' (did you mean 'drogue'?)"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("entities.drouge: no list item named 'drouge' (did you mean 'drogue'?)"),
+            std::string::npos)
+      << m2;
 
   ScenarioOverrides unknown_key;
   unknown_key.set = {"physics.dtt_s=0.1"};
@@ -65,11 +72,13 @@ TEST(Overrides, ErrorsNameTheSetting) {
 
   ScenarioOverrides malformed;
   malformed.set = {"physics.dt_s"};
-  EXPECT_NE(test::load_error(kScenario, malformed).find("expected --set PATH=VALUE"), std::string::npos);
+  EXPECT_NE(test::load_error(kScenario, malformed).find("expected --set PATH=VALUE"),
+            std::string::npos);
 
   ScenarioOverrides through_scalar;
   through_scalar.set = {"name.x=1"};
-  EXPECT_NE(test::load_error(kScenario, through_scalar).find("cannot descend into a scalar"), std::string::npos);
+  EXPECT_NE(test::load_error(kScenario, through_scalar).find("cannot descend into a scalar"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -52,9 +52,10 @@ record: {truth_rate_hz: 100}
   std::istringstream csv(test::read_file(dir + "/truth.csv"));
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header,
-            "t_s,ball.x_m,ball.y_m,ball.z_m,ball.qw,ball.qx,ball.qy,ball.qz,ball.vx_mps,ball.vy_mps,"
-            "ball.vz_mps");  // the static floor is not a moving body and has no columns
+  EXPECT_EQ(
+      header,
+      "t_s,ball.x_m,ball.y_m,ball.z_m,ball.qw,ball.qx,ball.qy,ball.qz,ball.vx_mps,ball.vy_mps,"
+      "ball.vz_mps");  // the static floor is not a moving body and has no columns
   int rows = 0;
   std::string last;
   while (std::getline(csv, row)) {
@@ -64,8 +65,9 @@ record: {truth_rate_hz: 100}
   EXPECT_EQ(rows, 11);  // t = 0, 0.01, ..., 0.1 at 100 Hz
   EXPECT_EQ(last.substr(0, 4), "0.1,");
   const auto summary_json = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
-  for (const char* key : {"vtr_version", "scenario", "description", "seed", "sim_time_s", "wall_time_s",
-                          "real_time_factor", "steps", "outcome", "metrics", "frames"}) {
+  for (const char* key :
+       {"vtr_version", "scenario", "description", "seed", "sim_time_s", "wall_time_s",
+        "real_time_factor", "steps", "outcome", "metrics", "frames"}) {
     EXPECT_TRUE(summary_json.contains(key)) << key;
   }
   EXPECT_EQ(summary_json["steps"], 100);
@@ -92,7 +94,8 @@ record: {truth_rate_hz: 100}
   const RunSummary summary = run_scenario(s, test::extensions(), options);
   EXPECT_EQ(summary.outcome, "error");
   EXPECT_EQ(exit_code_for(summary), 1);
-  EXPECT_NE(summary.message.find("body 'rocket' left the world bounds"), std::string::npos) << summary.message;
+  EXPECT_NE(summary.message.find("body 'rocket' left the world bounds"), std::string::npos)
+      << summary.message;
   // The apex v^2 / (2 g) = 0.82 m stays inside; the body leaves through z = -10. Reference: the
   // first step with z < -10 under Bullet's semi-implicit Euler.
   int n = 0;

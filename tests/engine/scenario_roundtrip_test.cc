@@ -52,9 +52,11 @@ TEST_P(RoundTrip, ResolvedYamlIsAFixedPoint) {
   const ShippedScenario* shipped = find_shipped_scenario(GetParam());
   ASSERT_NE(shipped, nullptr);
   const std::string base = std::string(VTR_SOURCE_DIR) + "/scenarios";
-  const Scenario original = load_scenario_text(shipped->text, shipped->source_path, base, {}, test::extensions());
+  const Scenario original =
+      load_scenario_text(shipped->text, shipped->source_path, base, {}, test::extensions());
   const std::string first = write_scenario_yaml(original);
-  const Scenario reloaded = load_scenario_text(first, "resolved.yaml", "/nonexistent", {}, test::extensions());
+  const Scenario reloaded =
+      load_scenario_text(first, "resolved.yaml", "/nonexistent", {}, test::extensions());
   const std::string second = write_scenario_yaml(reloaded);
   EXPECT_EQ(first, second);
   expect_same(original, reloaded);
@@ -73,7 +75,8 @@ entities:
     shape: {sphere: {radius_m: 0.123456789012345678}}
     mass_kg: 1
 )");
-  const Scenario r = load_scenario_text(write_scenario_yaml(s), "r.yaml", ".", {}, test::extensions());
+  const Scenario r =
+      load_scenario_text(write_scenario_yaml(s), "r.yaml", ".", {}, test::extensions());
   EXPECT_EQ(r.physics.dt_s, 0.0001);
   EXPECT_EQ(r.physics.gravity_mps2.y(), 1e-7);
   EXPECT_EQ(r.entities[0].shape->radius_m, s.entities[0].shape->radius_m);

@@ -22,13 +22,15 @@ Scenario falling_sphere(double dt_s, int substeps, double vz0) {
   return test::load_text(R"(
 name: fall
 duration_s: 1.0
-physics: {dt_s: )" + std::to_string(dt_s) + ", substeps: " + std::to_string(substeps) + R"(}
+physics: {dt_s: )" + std::to_string(dt_s) +
+                         ", substeps: " + std::to_string(substeps) + R"(}
 entities:
   - name: ball
     shape: {sphere: {radius_m: 0.1}}
     pose: {xyz_m: [0, 0, 100]}
     mass_kg: 1
-    velocity: {linear_mps: [0, 0, )" + std::to_string(vz0) + R"(]}
+    velocity: {linear_mps: [0, 0, )" +
+                         std::to_string(vz0) + R"(]}
 )");
 }
 
@@ -40,7 +42,8 @@ TEST(WorldPhysics, FreeFallMatchesSemiImplicitEulerClosedForm) {
   for (int n = 1; n <= 500; ++n) {
     world.step();
     const BodyState state = world.state(ball);
-    ASSERT_NEAR(state.p_WB_m.z(), semi_implicit_euler_z(100.0, 3.0, 0.002, n), 1e-9) << "step " << n;
+    ASSERT_NEAR(state.p_WB_m.z(), semi_implicit_euler_z(100.0, 3.0, 0.002, n), 1e-9)
+        << "step " << n;
     ASSERT_NEAR(state.v_WB_mps.z(), 3.0 - kG * 0.002 * n, 1e-9);
     ASSERT_NEAR(state.p_WB_m.x(), 0.0, 1e-12);
   }

@@ -36,7 +36,8 @@ TEST(Cli, ScenariosListsShippedOnesWithDescriptions) {
 TEST(Cli, RunPrintsTheRunDirectoryAndWritesIt) {
   const std::string dir = test::make_temp_dir("cli-run") + "/run";
   std::string out;
-  ASSERT_EQ(test::run_shell(kVtr + " run --out " + dir + " --set duration_s=1 2>/dev/null", &out), 0);
+  ASSERT_EQ(test::run_shell(kVtr + " run --out " + dir + " --set duration_s=1 2>/dev/null", &out),
+            0);
   EXPECT_EQ(out, dir + "\n");
   for (const char* f : {"summary.json", "scenario.resolved.yaml", "truth.csv", "events.jsonl"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
@@ -50,7 +51,9 @@ TEST(Cli, RunPrintsTheRunDirectoryAndWritesIt) {
   EXPECT_EQ(test::read_file(dir + "/truth.csv"), before);
   // ...and the resolved scenario reproduces the run exactly.
   const std::string again = test::make_temp_dir("cli-rerun") + "/run";
-  ASSERT_EQ(test::run_shell(kVtr + " run " + dir + "/scenario.resolved.yaml --out " + again + " 2>/dev/null"), 0);
+  ASSERT_EQ(test::run_shell(kVtr + " run " + dir + "/scenario.resolved.yaml --out " + again +
+                            " 2>/dev/null"),
+            0);
   EXPECT_TRUE(test::read_file(again + "/truth.csv") == before);
 }
 
@@ -58,14 +61,20 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
   const std::string dir = test::make_temp_dir("cli-bad");
   std::ofstream(dir + "/bad.yaml") << "name: bad\nphysics:\n  dt_s: -1\n";
   std::string err;
-  EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/bad.yaml --out " + dir + "/out 2>&1", &err), 2);
-  EXPECT_NE(err.find(dir + "/bad.yaml:3:9: physics.dt_s: must be within (0, 1] seconds"), std::string::npos) << err;
+  EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/bad.yaml --out " + dir + "/out 2>&1", &err),
+            2);
+  EXPECT_NE(err.find(dir + "/bad.yaml:3:9: physics.dt_s: must be within (0, 1] seconds"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(dir + "/out"));
   EXPECT_EQ(test::run_shell(kVtr + " validate " + dir + "/bad.yaml 2>&1", &err), 2);
   EXPECT_EQ(test::run_shell(kVtr + " validate " + dir + "/missing.yaml 2>&1", &err), 2);
   EXPECT_NE(err.find("missing.yaml: scenario file not found"), std::string::npos) << err;
-  EXPECT_EQ(test::run_shell(kVtr + " run --set physics.dt_s=abc --out " + dir + "/out2 2>&1", &err), 2);
-  EXPECT_NE(err.find("(--set physics.dt_s=abc): physics.dt_s: expected a number"), std::string::npos) << err;
+  EXPECT_EQ(test::run_shell(kVtr + " run --set physics.dt_s=abc --out " + dir + "/out2 2>&1", &err),
+            2);
+  EXPECT_NE(err.find("(--set physics.dt_s=abc): physics.dt_s: expected a number"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(dir + "/out2"));
   std::string ok;
   EXPECT_EQ(test::run_shell(kVtr + " validate falling_bodies", &ok), 0);
@@ -74,10 +83,13 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
 
 TEST(Cli, RuntimeFailureExitsOneAndKeepsTheRecord) {
   const std::string dir = test::make_temp_dir("cli-fail");
-  std::ofstream(dir + "/fall.yaml") << "name: fall\nduration_s: 10\nworld: {bounds_m: {min: [-5, -5, -5], max: [5, 5, 5]}}\n"
-                                       "entities:\n  - name: rock\n    shape: {sphere: {radius_m: 0.1}}\n    mass_kg: 1\n";
+  std::ofstream(dir + "/fall.yaml")
+      << "name: fall\nduration_s: 10\nworld: {bounds_m: {min: [-5, -5, -5], max: [5, 5, 5]}}\n"
+         "entities:\n  - name: rock\n    shape: {sphere: {radius_m: 0.1}}\n    mass_kg: 1\n";
   std::string err;
-  EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/fall.yaml --out " + dir + "/out 2>&1 >/dev/null", &err), 1);
+  EXPECT_EQ(test::run_shell(
+                kVtr + " run " + dir + "/fall.yaml --out " + dir + "/out 2>&1 >/dev/null", &err),
+            1);
   EXPECT_NE(err.find("left the world bounds"), std::string::npos) << err;
   const auto summary = nlohmann::json::parse(test::read_file(dir + "/out/summary.json"));
   EXPECT_EQ(summary["outcome"], "error");

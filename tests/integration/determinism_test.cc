@@ -18,8 +18,12 @@ nlohmann::json summary_without_wall_clock(const std::string& dir) {
 void expect_identical_runs(const std::string& scenario_arg, const std::string& tag) {
   const std::string base = test::make_temp_dir(tag);
   const std::string a = base + "/a", b = base + "/b";
-  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " + a + " 2>/dev/null"), 0);
-  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " + b + " 2>/dev/null"), 0);
+  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " +
+                            a + " 2>/dev/null"),
+            0);
+  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) + " run " + scenario_arg + " --seed 11 --out " +
+                            b + " 2>/dev/null"),
+            0);
   for (const char* file : {"truth.csv", "events.jsonl", "scenario.resolved.yaml"}) {
     const std::string x = test::read_file(a + "/" + file);
     EXPECT_FALSE(x.empty()) << file;
@@ -29,8 +33,12 @@ void expect_identical_runs(const std::string& scenario_arg, const std::string& t
   EXPECT_EQ(summary_without_wall_clock(a)["seed"], 11);
 }
 
-TEST(Determinism, DefaultScenarioTwice) { expect_identical_runs("", "det-default"); }
-TEST(Determinism, MeshScenarioTwice) { expect_identical_runs("mesh_drop", "det-mesh"); }
+TEST(Determinism, DefaultScenarioTwice) {
+  expect_identical_runs("", "det-default");
+}
+TEST(Determinism, MeshScenarioTwice) {
+  expect_identical_runs("mesh_drop", "det-mesh");
+}
 
 }  // namespace
 }  // namespace vtr

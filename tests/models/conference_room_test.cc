@@ -10,7 +10,8 @@ namespace vtr {
 namespace {
 
 TEST(ConferenceRoom, DefaultsAreNinetyByFortyFourFeet) {
-  const Scenario s = test::load_text("name: r\nentities:\n  - name: room\n    model: conference_room\n");
+  const Scenario s =
+      test::load_text("name: r\nentities:\n  - name: room\n    model: conference_room\n");
   const YAML::Node& p = s.entities[0].params;
   EXPECT_NEAR(p["length_m"].as<double>(), 90 * 0.3048, 1e-9);
   EXPECT_NEAR(p["width_m"].as<double>(), 44 * 0.3048, 1e-9);
@@ -48,11 +49,15 @@ entities:
 
 TEST(ConferenceRoom, RejectsBadParams) {
   const std::string m = test::load_error(
-      "name: r\nentities:\n  - name: room\n    model: conference_room\n    params: {lenght_m: 3}\n");
-  EXPECT_NE(m.find("entities.room.params.lenght_m: unknown key 'lenght_m' (did you mean 'length_m'?)"),
-            std::string::npos) << m;
+      "name: r\nentities:\n  - name: room\n    model: conference_room\n    params: {lenght_m: "
+      "3}\n");
+  EXPECT_NE(
+      m.find("entities.room.params.lenght_m: unknown key 'lenght_m' (did you mean 'length_m'?)"),
+      std::string::npos)
+      << m;
   const std::string n = test::load_error(
-      "name: r\nentities:\n  - name: room\n    model: conference_room\n    params: {width_m: -1}\n");
+      "name: r\nentities:\n  - name: room\n    model: conference_room\n    params: {width_m: "
+      "-1}\n");
   EXPECT_NE(n.find("entities.room.params.width_m: must be > 0"), std::string::npos) << n;
 }
 

@@ -39,7 +39,8 @@ TEST(LidarPointCloud, PinholeWallReprojectsToAPlane) {
   EXPECT_EQ(points.size(), 128u * 32u - 2u);  // dead and empty pixels are skipped
   for (const auto& p : points) ASSERT_NEAR(p.z(), 30.0, 1e-4);
   // Corner pixel centre: x = z * tan(half fov) * (1 - 1/width) at the right edge.
-  const Eigen::Vector3d d = lidar_pixel_direction(0, 127, 128, 32, 15 * kDeg, 15 * kDeg / 4, LidarProjection::kPinhole);
+  const Eigen::Vector3d d =
+      lidar_pixel_direction(0, 127, 128, 32, 15 * kDeg, 15 * kDeg / 4, LidarProjection::kPinhole);
   EXPECT_NEAR(d.x() / d.z(), std::tan(7.5 * kDeg) * (127.5 - 64) / 64, 1e-12);
   EXPECT_LT(d.y(), 0.0);  // row 0 is the top of the image: optical y (down) negative
 }
@@ -50,10 +51,12 @@ TEST(LidarPointCloud, EquiangularMatchesSeed002Equations) {
   const double phi = (128 / 2.0 - col - 0.5) * 15.0 / 128 * kDeg;   // Eq. 4, positive to the left
   const double theta = (32 / 2.0 - row - 0.5) * 15.0 / 128 * kDeg;  // Eq. 5, positive up
   const double x_forward = 25.0;
-  const Eigen::Vector3d seed = seed002_point_from_forward_depth(x_forward, phi, theta);  // x fwd, y left, z up
-  EXPECT_NEAR(seed.y(), x_forward * std::tan(phi), 1e-12);                                // Eq. 6
-  EXPECT_NEAR(seed.z(), std::hypot(x_forward, seed.y()) * std::tan(theta), 1e-12);       // Eq. 7
-  // The same ray in the optical frame from lidar_pixel_direction (x right = -y_left, y down = -z_up).
+  const Eigen::Vector3d seed =
+      seed002_point_from_forward_depth(x_forward, phi, theta);  // x fwd, y left, z up
+  EXPECT_NEAR(seed.y(), x_forward * std::tan(phi), 1e-12);      // Eq. 6
+  EXPECT_NEAR(seed.z(), std::hypot(x_forward, seed.y()) * std::tan(theta), 1e-12);  // Eq. 7
+  // The same ray in the optical frame from lidar_pixel_direction (x right = -y_left, y down =
+  // -z_up).
   const Eigen::Vector3d d = lidar_pixel_direction(row, col, 128, 32, 15 * kDeg, 3.75 * kDeg,
                                                   LidarProjection::kEquiangular);
   const Eigen::Vector3d seed_optical(-seed.y(), -seed.z(), seed.x());

@@ -23,7 +23,8 @@ TEST(SensorMount, ComposedPoseMatchesHandComputedGeometry) {
   X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   SensorMount mount;
   mount.p_BM_m = Eigen::Vector3d(0.5, 0, 0);
-  mount.R_BM = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()));  // +pitch = nose down
+  mount.R_BM = Eigen::Quaterniond(
+      Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()));  // +pitch = nose down
   const Eigen::Isometry3d X_WO = optical_pose_in_world(X_WB, mount);
   EXPECT_TRUE(X_WO.translation().isApprox(Eigen::Vector3d(10, 0.5, 1)));
   const Eigen::Vector3d boresight = X_WO.linear() * Eigen::Vector3d::UnitZ();

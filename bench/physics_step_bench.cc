@@ -1,0 +1,40 @@
+// Physics step cost of the shipped scenarios (Google Benchmark). Run through bench/run.
+#include <benchmark/benchmark.h>
+
+#include "engine/scenario_loader.h"
+#include "engine/shipped_scenarios.h"
+#include "engine/spawn.h"
+#include "engine/world.h"
+#include "models/builtin_models.h"
+
+namespace {
+
+vtr::Scenario load_shipped(const char* name, const vtr::Extensions& extensions) {
+  const vtr::ShippedScenario* shipped = vtr::find_shipped_scenario(name);
+  const std::string source = shipped->source_path;
+  return vtr::load_scenario_text(shipped->text, source, source.substr(0, source.rfind('/')), {},
+                                 extensions);
+}
+
+// One World::step() (dt_s of physics, all substeps) of a shipped scenario.
+void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
+  vtr::Extensions extensions;
+  vtr::register_builtin_models(extensions);
+  const vtr::Scenario scenario = load_shipped(scenario_name, extensions);
+  vtr::World world(scenario.physics);
+  vtr::spawn_entities(scenario, extensions, world);
+  for (auto _ : state) {
+    world.step();
+    benchmark::DoNotOptimize(world.step_index());
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_PhysicsStep, falling_bodies, "falling_bodies");
+BENCHMARK_CAPTURE(BM_PhysicsStep, mesh_drop, "mesh_drop");
+BENCHMARK_CAPTURE(BM_PhysicsStep, conference_room, "conference_room");
+
+}  // namespace
+
+BENCHMARK_MAIN();
