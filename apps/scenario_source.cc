@@ -5,12 +5,14 @@
 #include "engine/did_you_mean.h"
 #include "engine/shipped_scenarios.h"
 #include "models/builtin_models.h"
+#include "sensors/builtin_sensors.h"
 
 namespace vtr {
 
 Extensions builtin_extensions() {
   Extensions extensions;
   register_builtin_models(extensions);
+  register_builtin_sensors(extensions);
   return extensions;
 }
 

@@ -38,7 +38,7 @@ endfunction()
 
 # Fails configuration when a flight-code target can reach the simulator or its libraries.
 function(vtr_check_flight_code_dependencies)
-  set(forbidden_regex "(^vtr_engine$|^vtr_models$|^vtr_sensors$|[Bb]ullet|OSMesa|[Oo]smesa|yaml-cpp|assimp|TinyGLTF|^GL$|OpenGL)")
+  set(forbidden_regex "(^vtr_engine$|^vtr_render$|^vtr_models$|^vtr_sensors$|[Bb]ullet|OSMesa|[Oo]smesa|yaml-cpp|assimp|TinyGLTF|^GL$|OpenGL)")
   foreach(target ${ARGN})
     _vtr_collect_links(${target} reached)
     foreach(dep ${reached})

@@ -19,6 +19,7 @@ vtr_library(vtr_engine
   entity_loader.cc
   input_error.cc
   mesh_loader.cc
+  mesh_primitives.cc
   motion.cc
   number_format.cc
   overrides.cc
@@ -32,8 +33,10 @@ vtr_library(vtr_engine
   shipped_scenarios.cc
   spawn.cc
   world.cc
+  world_render_scene.cc
   ${embedded})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
+add_subdirectory(render)
 target_link_libraries(vtr_engine
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
+  PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

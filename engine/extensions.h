@@ -12,6 +12,7 @@
 
 #include "engine/config_node.h"
 #include "engine/scenario.h"
+#include "engine/sim_sensor.h"
 
 namespace vtr {
 
@@ -35,6 +36,10 @@ struct ComponentType {
   /// Validates the whole list item (name and type are already read) against the scenario loaded
   /// so far (entities and sensors before it are known); returns every other key, resolved.
   std::function<YAML::Node(const ConfigNode& item, const Scenario& scenario)> resolve;
+  /// Sensors only: creates the run-time instance (the world is fully built).
+  std::function<std::unique_ptr<SimSensor>(const SensorSpec& spec, const World& world,
+                                           SensorRuntime& runtime)>
+      create_sensor;
 };
 
 /// Name -> type table with "did you mean" lookups.

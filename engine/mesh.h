@@ -14,9 +14,20 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions_m;             ///< vertex positions, metres
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise vertex indices
 
-  /// Axis-aligned bounds of the vertices; both zero for an empty mesh.
-  Eigen::Vector3f bounds_min() const;
-  Eigen::Vector3f bounds_max() const;
+  /// Axis-aligned lower bound of the vertices, metres; zero for an empty mesh.
+  Eigen::Vector3f bounds_min() const {
+    if (positions_m.empty()) return Eigen::Vector3f::Zero();
+    Eigen::Vector3f lo = positions_m.front();
+    for (const auto& p : positions_m) lo = lo.cwiseMin(p);
+    return lo;
+  }
+  /// Axis-aligned upper bound of the vertices, metres; zero for an empty mesh.
+  Eigen::Vector3f bounds_max() const {
+    if (positions_m.empty()) return Eigen::Vector3f::Zero();
+    Eigen::Vector3f hi = positions_m.front();
+    for (const auto& p : positions_m) hi = hi.cwiseMax(p);
+    return hi;
+  }
 };
 
 /// Loads a mesh file: .gltf/.glb through tinygltf, anything else (OBJ, STL, PLY, DAE, ...) through

@@ -240,20 +240,6 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
 
 }  // namespace
 
-Eigen::Vector3f TriangleMesh::bounds_min() const {
-  if (positions_m.empty()) return Eigen::Vector3f::Zero();
-  Eigen::Vector3f lo = positions_m.front();
-  for (const auto& p : positions_m) lo = lo.cwiseMin(p);
-  return lo;
-}
-
-Eigen::Vector3f TriangleMesh::bounds_max() const {
-  if (positions_m.empty()) return Eigen::Vector3f::Zero();
-  Eigen::Vector3f hi = positions_m.front();
-  for (const auto& p : positions_m) hi = hi.cwiseMax(p);
-  return hi;
-}
-
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const std::string& key_path) {
   std::error_code ec;

@@ -7,8 +7,10 @@
 
 #include "engine/input_error.h"
 #include "engine/number_format.h"
+#include "engine/render/gl_range_renderer.h"
 #include "engine/spawn.h"
 #include "engine/world.h"
+#include "engine/world_render_scene.h"
 
 namespace vtr {
 namespace {
@@ -62,6 +64,51 @@ int exit_code_for(const RunSummary& summary) {
   return 1;
 }
 
+// The run's sensors and the renderer they share (created only when a sensor asks for it).
+class SensorSet {
+ public:
+  SensorSet(const Scenario& scenario, const Extensions& extensions, const World& world,
+            const std::string& run_dir)
+      : runtime_{scenario, run_dir, {}, {}, {}} {
+    for (const auto& [name, unused] : scenario.materials) runtime_.material_names.push_back(name);
+    runtime_.renderer = [this, &world]() -> RangeRenderer& {
+      if (!renderer_) {
+        renderer_ = make_gl_range_renderer();
+        scene_ = std::make_unique<WorldRenderScene>(world, runtime_.material_names, *renderer_);
+      }
+      return *renderer_;
+    };
+    runtime_.sync_scene = [this](const World& w) {
+      if (scene_) scene_->sync(w);
+    };
+    for (const SensorSpec& spec : scenario.sensors) {
+      sensors_.push_back(extensions.sensors.find(spec.type)->create_sensor(spec, world, runtime_));
+    }
+  }
+
+  // Captures every sensor due at the world's current step.
+  void capture_due(const World& world) {
+    for (auto& sensor : sensors_) {
+      if (world.step_index() % sensor->stride_steps() == 0) sensor->capture(world);
+    }
+  }
+
+  nlohmann::json finish() {
+    nlohmann::json frames = nlohmann::json::object();
+    for (auto& sensor : sensors_) {
+      sensor->finish();
+      frames[sensor->name()] = sensor->frame_count();
+    }
+    return frames;
+  }
+
+ private:
+  SensorRuntime runtime_;
+  std::unique_ptr<RangeRenderer> renderer_;
+  std::unique_ptr<WorldRenderScene> scene_;
+  std::vector<std::unique_ptr<SimSensor>> sensors_;
+};
+
 RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
                         const RunOptions& options) {
   std::filesystem::create_directories(options.run_dir);
@@ -69,6 +116,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   World world(scenario.physics);
   spawn_entities(scenario, extensions, world);
   RunRecorder recorder(options.run_dir, scenario, world);
+  SensorSet sensors(scenario, extensions, world, options.run_dir);
   recorder.record_event(0.0, "run_start",
                         {{"scenario", scenario.name},
                          {"seed", scenario.seed},
@@ -82,6 +130,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   try {
     check_world_health(world, scenario.world);
     recorder.record_truth(world);
+    sensors.capture_due(world);
     while (world.step_index() < total) {
       if (options.stop != nullptr && options.stop->load()) {
         summary.outcome = "interrupted";
@@ -91,6 +140,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
       world.step();
       check_world_health(world, scenario.world);
       if (world.step_index() % stride == 0) recorder.record_truth(world);
+      sensors.capture_due(world);
       if (options.progress && world.step_index() % progress_every == 0) {
         options.progress(world.step_index(), total);
       }
@@ -103,6 +153,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   summary.steps = world.step_index();
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
+  summary.frames = sensors.finish();
   recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

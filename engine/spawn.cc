@@ -1,9 +1,14 @@
 #include "engine/spawn.h"
 
 #include "engine/collision_shape.h"
+#include "engine/mesh_primitives.h"
 #include "engine/rotation.h"
 
 namespace vtr {
+
+double plane_render_half_size_m(const WorldSpec& world) {
+  return (world.bounds_max_m - world.bounds_min_m).head<2>().maxCoeff();
+}
 
 void spawn_entities(const Scenario& scenario, const Extensions& extensions, World& world) {
   for (const EntitySpec& entity : scenario.entities) {
@@ -26,6 +31,8 @@ void spawn_entities(const Scenario& scenario, const Extensions& extensions, Worl
     body.material = scenario.materials.at(entity.material);
     body.material_name = entity.material;
     if (entity.motion) body.trajectory.emplace(*entity.motion, entity.pose);
+    body.visual_mesh = std::make_shared<const TriangleMesh>(
+        shape_render_mesh(*entity.shape, plane_render_half_size_m(scenario.world)));
     world.add_body(std::move(body));
   }
 }

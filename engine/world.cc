@@ -54,6 +54,7 @@ std::size_t World::add_body(BodySpec spec) {
   body.kind = spec.kind;
   body.material_name = spec.material_name;
   body.trajectory = std::move(spec.trajectory);
+  body.visual_mesh = std::move(spec.visual_mesh);
   btTransform start = to_bt(spec.X_WB);
   if (body.trajectory) {
     body.scripted = body.trajectory->evaluate(0.0);

@@ -42,9 +42,10 @@ struct BodySpec {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< initial pose
   Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();       ///< initial linear velocity
   Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();     ///< initial angular velocity
-  MaterialSpec material;                          ///< friction and restitution are used here
-  std::string material_name = "default";          ///< kept for the sensors
-  std::optional<KinematicTrajectory> trajectory;  ///< required for kinematic bodies
+  MaterialSpec material;                            ///< friction and restitution are used here
+  std::string material_name = "default";            ///< kept for the sensors
+  std::optional<KinematicTrajectory> trajectory;    ///< required for kinematic bodies
+  std::shared_ptr<const TriangleMesh> visual_mesh;  ///< what sensors see (body frame); may be null
 };
 
 /// Pose and twist of a body, world frame.
@@ -89,6 +90,10 @@ class World {
   const std::string& body_name(std::size_t index) const { return bodies_[index].name; }
   BodyKind body_kind(std::size_t index) const { return bodies_[index].kind; }
   const std::string& body_material(std::size_t index) const { return bodies_[index].material_name; }
+  /// The mesh sensors see for this body (body frame), or nullptr when it is invisible.
+  const std::shared_ptr<const TriangleMesh>& body_visual(std::size_t index) const {
+    return bodies_[index].visual_mesh;
+  }
   /// Index of the named body, if any.
   std::optional<std::size_t> find_body(const std::string& name) const;
   /// Current state of a body (the scripted state for kinematic bodies).
@@ -107,6 +112,7 @@ class World {
     std::unique_ptr<btRigidBody> body;
     std::optional<KinematicTrajectory> trajectory;
     KinematicState scripted;
+    std::shared_ptr<const TriangleMesh> visual_mesh;
   };
 
   void drive_kinematic_bodies(double t_s);

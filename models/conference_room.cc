@@ -1,7 +1,10 @@
 #include "models/conference_room.h"
 
+#include <algorithm>
+
 #include "engine/collision_shape.h"
 #include "engine/did_you_mean.h"
+#include "engine/mesh_primitives.h"
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
@@ -61,6 +64,7 @@ void add_static_box(World& world, const std::string& name, const Eigen::Isometry
   body.X_WB = X_WR * Eigen::Translation3d(centre_R);
   body.material = scenario.materials.at(material);
   body.material_name = material;
+  body.visual_mesh = std::make_shared<const TriangleMesh>(make_box_mesh(size_m));
   world.add_body(std::move(body));
 }
 
@@ -75,6 +79,9 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   floor.X_WB = X_WR;
   floor.material = scenario.materials.at(p.floor_material);
   floor.material_name = p.floor_material;
+  // The floor collides as an infinite plane; sensors see a square as large as the room's walls.
+  floor.visual_mesh = std::make_shared<const TriangleMesh>(
+      make_plane_mesh(0.5 * std::max(p.length_m, p.width_m) + p.wall_thickness_m));
   world.add_body(std::move(floor));
 
   const double t = p.wall_thickness_m;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "perception/lens_distortion.h"
+
 namespace vtr {
 namespace {
 
@@ -29,6 +31,13 @@ Eigen::Vector3d lidar_pixel_direction(int row, int col, int width, int height, d
                          std::cos(theta) * std::cos(phi));
 }
 
+Eigen::Vector3d lidar_pixel_ray(int row, int col, const FlashLidarFrame& f) {
+  const Eigen::Vector2d distorted((col + 0.5 - f.K[2]) / f.K[0], (row + 0.5 - f.K[5]) / f.K[4]);
+  const Eigen::Vector2d u =
+      undistort(distorted, RadialDistortion{f.distortion[0], f.distortion[1]});
+  return Eigen::Vector3d(u.x(), u.y(), 1.0).normalized();
+}
+
 std::vector<Eigen::Vector3d> lidar_frame_to_points(const FlashLidarFrame& frame,
                                                    LidarProjection projection) {
   std::vector<Eigen::Vector3d> points;
@@ -36,11 +45,12 @@ std::vector<Eigen::Vector3d> lidar_frame_to_points(const FlashLidarFrame& frame,
   for (int row = 0; row < frame.height; ++row) {
     for (int col = 0; col < frame.width; ++col) {
       const std::size_t i = frame.index(row, col);
-      const std::uint8_t f = frame.flags[i];
-      if (!(f & kLidarValid) || (f & kLidarDead)) continue;
+      if (!frame.is_valid(i)) continue;
       const Eigen::Vector3d d =
-          lidar_pixel_direction(row, col, frame.width, frame.height, frame.fov_horizontal_rad,
-                                frame.fov_vertical_rad, projection);
+          projection == LidarProjection::kPinhole
+              ? lidar_pixel_ray(row, col, frame)
+              : lidar_pixel_direction(row, col, frame.width, frame.height, frame.fov_horizontal_rad,
+                                      frame.fov_vertical_rad, projection);
       points.push_back(static_cast<double>(frame.range_m[i]) * d);
     }
   }

@@ -19,9 +19,14 @@ enum class LidarProjection {
 Eigen::Vector3d lidar_pixel_direction(int row, int col, int width, int height, double fov_h_rad,
                                       double fov_v_rad, LidarProjection projection);
 
+/// Unit ray of the centre of pixel (row, col) from the frame's own intrinsics K and radial
+/// distortion: the inverse of the pinhole model x = K [R | -R C] X (seed 000 Eq. 1-2), with the
+/// distorted normalised coordinates undistorted first.
+Eigen::Vector3d lidar_pixel_ray(int row, int col, const FlashLidarFrame& frame);
+
 /// Points (metres, optical frame) of every pixel flagged kLidarValid and not kLidarDead.
-/// Radial range r along the pixel direction d gives p = r * d (seed 002 Eq. 6-7 written for
-/// radial rather than forward range).
+/// Radial range r along the pixel direction d gives p = r * d. kPinhole uses lidar_pixel_ray
+/// (the frame's K and distortion); kEquiangular uses seed 002 Eq. 4-7 written for radial range.
 std::vector<Eigen::Vector3d> lidar_frame_to_points(const FlashLidarFrame& frame,
                                                    LidarProjection projection);
 

@@ -4,6 +4,7 @@
 // same behaviour as the simulator (DESIGN.md, "The one dependency rule").
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,22 +20,37 @@ enum LidarPixelFlag : std::uint8_t {
 };
 
 /// One flash-LiDAR frame: row-major images, row 0 at the top, column 0 at the left as seen
-/// looking along the optical axis (optical frame: x right, y down, z forward).
+/// looking along the optical axis (optical frame: x right, y down, z forward). The pixel model
+/// is a pinhole (seed 000 Eq. 1-2) with optional radial distortion.
 struct FlashLidarFrame {
-  std::uint64_t sequence = 0;       ///< frame counter since sensor start
-  double stamp_s = 0.0;             ///< simulation (or sensor) time of the exposure, seconds
-  int width = 0;                    ///< columns, pixels
-  int height = 0;                   ///< rows, pixels
-  double fov_horizontal_rad = 0.0;  ///< full horizontal field of view, radians
-  double fov_vertical_rad = 0.0;    ///< full vertical field of view, radians
-  std::vector<float> range_m;       ///< radial range per pixel, metres; 0 where no return
-  std::vector<std::uint16_t> intensity_counts;  ///< received amplitude, ADC counts
-  std::vector<std::uint8_t> flags;              ///< LidarPixelFlag bits per pixel
+  std::uint64_t sequence = 0;          ///< frame counter since sensor start
+  double stamp_s = 0.0;                ///< simulation (or sensor) time of the exposure, seconds
+  int width = 0;                       ///< columns, pixels
+  int height = 0;                      ///< rows, pixels
+  double fov_horizontal_rad = 0.0;     ///< full horizontal field of view, radians
+  double fov_vertical_rad = 0.0;       ///< full vertical field of view, radians
+  std::array<double, 9> K{};           ///< intrinsics, row-major 3x3, pixels (u right, v down)
+  std::array<double, 2> distortion{};  ///< radial k1, k2: x_d = x_u (1 + k1 r^2 + k2 r^4)
+  std::array<double, 3> p_WS_m{};      ///< optical-frame origin in the world, metres
+  std::array<double, 4> q_WS_wxyz{1, 0, 0, 0};  ///< optical-frame orientation in the world
+  std::vector<float> range_m;  ///< measured radial range, metres; NaN where no return
+  std::vector<std::uint16_t> intensity_counts;  ///< received amplitude, 12-bit ADC counts
+  std::vector<std::uint8_t> flags;       ///< LidarPixelFlag bits: the valid/saturated/dead masks
+  std::vector<float> ideal_range_m;      ///< ground truth: noise-free range, metres; NaN = nothing
+  std::vector<std::uint32_t> object_id;  ///< ground truth: object seen (body index + 1); 0 = none
 
+  /// Number of pixels.
+  std::size_t size() const {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  }
   /// Row-major index of pixel (row, col); no bounds check.
   std::size_t index(int row, int col) const {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
            static_cast<std::size_t>(col);
+  }
+  /// True when pixel i holds a return (valid and not dead).
+  bool is_valid(std::size_t i) const {
+    return (flags[i] & kLidarValid) != 0 && (flags[i] & kLidarDead) == 0;
   }
 };
 

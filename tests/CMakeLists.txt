@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(vtr_test_support STATIC test_support.cc)
 target_include_directories(vtr_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models GTest::gtest)
+target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models vtr_sensors GTest::gtest)
 target_compile_definitions(vtr_test_support PUBLIC
   VTR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -52,3 +52,11 @@ if(CLANG_FORMAT)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
   set_tests_properties(clang_format PROPERTIES LABELS format)
 endif()
+
+# Rendering tests: OSMesa runs on the CPU, so they stay in the default run.
+vtr_test(gl_range_renderer_test engine/render/gl_range_renderer_test.cc LIBS vtr_engine LABELS render)
+vtr_test(flash_lidar_model_test sensors/flash_lidar_model_test.cc LIBS vtr_sensors)
+vtr_test(lidar_frame_io_test sensors/lidar_frame_io_test.cc LIBS vtr_sensors)
+vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_test_support LABELS render)
+vtr_test(lens_distortion_test perception/lens_distortion_test.cc LIBS vtr_perception)
+add_dependencies(flash_lidar_sensor_test vtr)

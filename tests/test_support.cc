@@ -10,6 +10,7 @@
 
 #include "engine/input_error.h"
 #include "models/builtin_models.h"
+#include "sensors/builtin_sensors.h"
 
 namespace vtr::test {
 
@@ -17,6 +18,7 @@ const Extensions& extensions() {
   static const Extensions all = [] {
     Extensions e;
     register_builtin_models(e);
+    register_builtin_sensors(e);
     return e;
   }();
   return all;

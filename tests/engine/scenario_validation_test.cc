@@ -100,8 +100,13 @@ TEST(ScenarioValidation, MissingReferences) {
       "name: a\nentities:\n  - name: r\n    model: conference_room\n    params: {floor_material: "
       "carpet}\n",
       "test.yaml:5:30: entities.r.params.floor_material:", "unknown material 'carpet'");
-  expect_error("name: a\nsensors:\n  - name: lidar\n    type: flash_lidar\n",
-               "test.yaml:4:11: sensors.lidar.type:", "unknown sensor type 'flash_lidar'");
+  expect_error("name: a\nsensors:\n  - name: lidar\n    type: flash_ldar\n",
+               "test.yaml:4:11: sensors.lidar.type:",
+               "unknown sensor type 'flash_ldar' (did you mean 'flash_lidar'?)");
+  expect_error(std::string("name: a\n") + kBox +
+                   "sensors:\n  - name: lidar\n    type: flash_lidar\n    mount: {entity: crat}\n",
+               "test.yaml:10:21: sensors.lidar.mount.entity:",
+               "unknown entity 'crat' (did you mean 'crate'?)");
 }
 
 TEST(ScenarioValidation, MissingOrUnreadableMeshFiles) {

@@ -30,7 +30,9 @@ TEST(Cli, ScenariosListsShippedOnesWithDescriptions) {
   ASSERT_EQ(test::run_shell(kVtr + " scenarios", &out), 0);
   EXPECT_NE(out.find("falling_bodies"), std::string::npos);
   EXPECT_NE(out.find("[default]"), std::string::npos);
-  EXPECT_NE(out.find("conference_room  The 90 x 44 ft indoor range"), std::string::npos) << out;
+  const std::size_t line = out.find("conference_room ");
+  ASSERT_NE(line, std::string::npos) << out;
+  EXPECT_LT(out.find("The 90 x 44 ft indoor range", line), out.find('\n', line)) << out;
 }
 
 TEST(Cli, RunPrintsTheRunDirectoryAndWritesIt) {

@@ -22,6 +22,7 @@ FlashLidarFrame wall_frame(int width, int height, double fov_h, double fov_v, do
   f.flags.assign(f.range_m.size(), kLidarValid);
   f.intensity_counts.assign(f.range_m.size(), 100);
   const double fx = (width / 2.0) / std::tan(fov_h / 2), fy = (height / 2.0) / std::tan(fov_v / 2);
+  f.K = {fx, 0, width / 2.0, 0, fy, height / 2.0, 0, 0, 1};
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
       const double x = (c + 0.5 - width / 2.0) / fx, y = (r + 0.5 - height / 2.0) / fy;
@@ -61,6 +62,45 @@ TEST(LidarPointCloud, EquiangularMatchesSeed002Equations) {
                                                   LidarProjection::kEquiangular);
   const Eigen::Vector3d seed_optical(-seed.y(), -seed.z(), seed.x());
   EXPECT_LT((d - seed_optical.normalized()).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace vtr
+
+namespace vtr {
+namespace {
+
+// Seed 002 Eq. 6-7 and the pinhole model of seed 000 Eq. 1-2 give the same points when the
+// angles phi, theta are those of each pinhole pixel's ray; seed 002's linear Eq. 4-5 angles are
+// the small-angle version of them.
+TEST(LidarPointCloud, Seed002EquationsAndPinholeGiveTheSamePoints) {
+  FlashLidarFrame f;
+  f.width = 128;
+  f.height = 32;
+  const double fx = 64 / std::tan(7.5 * kDeg);
+  f.K = {fx, 0, 64, 0, fx, 16, 0, 0, 1};
+  f.fov_horizontal_rad = 15 * kDeg;
+  f.fov_vertical_rad = 2 * std::atan(16 / fx);
+  double worst_linear = 0.0;
+  for (int r = 0; r < 32; ++r) {
+    for (int c = 0; c < 128; ++c) {
+      const Eigen::Vector3d d = lidar_pixel_ray(r, c, f);  // optical: x right, y down, z forward
+      const double range = 30.0;
+      const Eigen::Vector3d pinhole = range * d;
+      // The same ray's azimuth (to the left) and elevation (up), in the seed's x-fwd frame.
+      const double phi = std::atan2(-d.x(), d.z());
+      const double theta = std::atan2(-d.y(), std::hypot(d.x(), d.z()));
+      const double x_forward = pinhole.z();
+      const Eigen::Vector3d seed = seed002_point_from_forward_depth(x_forward, phi, theta);
+      const Eigen::Vector3d seed_optical(-seed.y(), -seed.z(), seed.x());
+      ASSERT_LT((seed_optical - pinhole).norm(), 1e-9) << r << "," << c;
+      // Eq. 4-5 (angle linear in pixel index) differs from the pinhole by a fraction of a pixel.
+      const Eigen::Vector3d linear = lidar_pixel_direction(
+          r, c, 128, 32, f.fov_horizontal_rad, f.fov_vertical_rad, LidarProjection::kEquiangular);
+      worst_linear = std::max(worst_linear, std::acos(std::min(1.0, linear.dot(d))));
+    }
+  }
+  EXPECT_LT(worst_linear, 0.5 * (15 * kDeg / 128));  // under half a pixel pitch at the corners
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+#include "engine/render/range_renderer.h"
+
+#include <cmath>
+
+namespace vtr {
+
+PinholeCamera pinhole_from_fov(int width, int height, double fov_horizontal_rad) {
+  PinholeCamera c;
+  c.width = width;
+  c.height = height;
+  c.fx = (width / 2.0) / std::tan(fov_horizontal_rad / 2.0);
+  c.fy = c.fx;
+  c.cx = width / 2.0;
+  c.cy = height / 2.0;
+  return c;
+}
+
+void IdealRangeImage::resize(int new_width, int new_height) {
+  width = new_width;
+  height = new_height;
+  const auto n = static_cast<std::size_t>(new_width) * static_cast<std::size_t>(new_height);
+  range_m.resize(n);
+  cos_incidence.resize(n);
+  material_index.resize(n);
+  object_id.resize(n);
+}
+
+BoundingSphere bounding_sphere(const TriangleMesh& mesh) {
+  BoundingSphere s;
+  if (mesh.positions_m.empty()) return s;
+  s.centre = 0.5 * (mesh.bounds_min() + mesh.bounds_max()).cast<double>();
+  for (const auto& p : mesh.positions_m) {
+    s.radius_m = std::max(s.radius_m, (p.cast<double>() - s.centre).norm());
+  }
+  return s;
+}
+
+bool sphere_in_frustum(const PinholeCamera& camera, const Eigen::Vector3d& c, double r) {
+  if (c.z() + r < camera.near_m) return false;
+  if (c.norm() - r > camera.far_m) return false;
+  // Side planes through the optical centre: x >= a z (left), x <= b z (right), same for y.
+  const double left = -camera.cx / camera.fx, right = (camera.width - camera.cx) / camera.fx;
+  const double top = -camera.cy / camera.fy, bottom = (camera.height - camera.cy) / camera.fy;
+  const auto outside = [&](const Eigen::Vector3d& normal) {
+    return normal.normalized().dot(c) < -r;
+  };
+  return !(outside({1, 0, -left}) || outside({-1, 0, right}) || outside({0, 1, -top}) ||
+           outside({0, -1, bottom}));
+}
+
+}  // namespace vtr

@@ -1,0 +1,15 @@
+// RangeRenderer by brute-force ray casting on the CPU: every pixel-centre ray against every
+// triangle (Moller-Trumbore). Slow and exact; the test double for sensor logic and the
+// independent reference for the GL renderer.
+#pragma once
+
+#include <memory>
+
+#include "engine/render/range_renderer.h"
+
+namespace vtr {
+
+/// Creates the ray-casting renderer.
+std::unique_ptr<RangeRenderer> make_raycast_range_renderer();
+
+}  // namespace vtr

@@ -1,0 +1,176 @@
+#include "sensors/flash_lidar_sensor.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/input_error.h"
+#include "engine/number_format.h"
+#include "engine/rotation.h"
+#include "perception/lidar_point_cloud.h"
+#include "sensors/lidar_frame_io.h"
+
+namespace vtr {
+namespace {
+
+Eigen::Isometry3d body_pose(const World& world, std::size_t body) {
+  const BodyState s = world.state(body);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = s.q_WB.normalized().toRotationMatrix();
+  X.translation() = s.p_WB_m;
+  return X;
+}
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (auto it = node.begin(); it != node.end(); ++it)
+      j[it->first.Scalar()] = yaml_to_json(it->second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& item : node) j.push_back(yaml_to_json(item));
+    return j;
+  }
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "false") return s == "true";
+  double value = 0.0;
+  if (YAML::convert<double>::decode(node, value)) return value;
+  return s;
+}
+
+std::string frame_stem(std::uint64_t seq) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%06llu", static_cast<unsigned long long>(seq));
+  return buffer;
+}
+
+}  // namespace
+
+FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
+                                   SensorRuntime& runtime)
+    : name_(spec.name),
+      params_(flash_lidar_from_yaml(spec.params)),
+      geometry_(make_flash_lidar_geometry(params_)),
+      runtime_(runtime),
+      renderer_(runtime.renderer()),
+      noise_stream_(runtime.scenario.seed, "sensor/" + spec.name + "/noise") {
+  const auto body = world.find_body(params_.mount_entity);
+  if (!body) {
+    throw RunFailure("sensor '" + name_ + "': mount entity '" + params_.mount_entity +
+                     "' is not a body of the world (model parts are named ENTITY/PART)");
+  }
+  body_ = *body;
+  mount_.p_BM_m = params_.mount_xyz_m;
+  mount_.R_BM = quaternion_from_rpy_deg(params_.mount_rpy_deg);
+  stride_ = std::llround(1.0 / (params_.rate_hz * runtime.scenario.physics.dt_s));
+  camera_ = renderer_.add_camera(geometry_.render);
+  for (const auto& material_name : runtime.material_names) {
+    const MaterialSpec& m = runtime.scenario.materials.at(material_name);
+    materials_.push_back({m.reflectivity, m.retroreflective});
+  }
+  extinction_per_m_ = runtime.scenario.environment.atmosphere.extinction_per_km / 1000.0;
+  RandomStream defect_stream(runtime.scenario.seed, "sensor/" + spec.name + "/defects");
+  defects_ = draw_lidar_defects(static_cast<std::size_t>(params_.width) * params_.height,
+                                params_.noise, defect_stream);
+  init_lidar_frame(params_, geometry_, frame_);
+  if (params_.record) {
+    frame_dir_ = runtime.run_dir + "/frames/" + name_;
+    std::filesystem::create_directories(frame_dir_);
+    write_meta();
+    index_ = std::make_unique<StreamedFile>(frame_dir_ + "/index.csv");
+    index_->stream()
+        << "seq,t_s,x_m,y_m,z_m,qw,qx,qy,qz,range_npy,intensity_npy,range_png,intensity_png,pcd\n";
+  }
+}
+
+void FlashLidarSensor::capture(const World& world) {
+  const Eigen::Isometry3d X_WS = optical_pose_in_world(body_pose(world, body_), mount_);
+  runtime_.sync_scene(world);
+  renderer_.render(camera_, X_WS, rendered_);
+  lidar_ideal_stage(rendered_, geometry_, params_, materials_, extinction_per_m_, amplitude_,
+                    frame_);
+  lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, frame_);
+  frame_.sequence = frames_;
+  frame_.stamp_s = world.time_s();
+  Eigen::Quaterniond q(X_WS.linear());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  frame_.p_WS_m = {X_WS.translation().x(), X_WS.translation().y(), X_WS.translation().z()};
+  frame_.q_WS_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  if (params_.record) record(frame_);
+  ++frames_;
+}
+
+void FlashLidarSensor::record(const FlashLidarFrame& f) {
+  const std::string stem = frame_stem(f.sequence);
+  const std::string base = frame_dir_ + "/" + stem;
+  write_file_atomic(base + "_range.npy",
+                    npy_float32_bytes(lidar_range_image(f), f.height, f.width));
+  write_file_atomic(base + "_intensity.npy",
+                    npy_float32_bytes(lidar_intensity_image(f), f.height, f.width));
+  write_file_atomic(base + "_range.png", lidar_range_png(f, params_.max_range_m));
+  write_file_atomic(base + "_intensity.png", lidar_intensity_png(f));
+  std::vector<Eigen::Vector3d> points;
+  std::vector<float> intensity;
+  for (int row = 0; row < f.height; ++row) {
+    for (int col = 0; col < f.width; ++col) {
+      const std::size_t i = f.index(row, col);
+      if (!f.is_valid(i)) continue;
+      // The ray of a distorted pixel: undistort its centre, then scale by the measured range.
+      const Eigen::Vector3d d = lidar_pixel_ray(row, col, f);
+      points.push_back(static_cast<double>(f.range_m[i]) * d);
+      intensity.push_back(f.intensity_counts[i]);
+    }
+  }
+  write_file_atomic(base + ".pcd", pcd_binary_bytes(points, intensity));
+  std::ostream& out = index_->stream();
+  out << f.sequence << ',' << format_number(f.stamp_s);
+  for (double v : f.p_WS_m) out << ',' << format_number(v);
+  for (double v : f.q_WS_wxyz) out << ',' << format_number(v);
+  out << ',' << stem << "_range.npy," << stem << "_intensity.npy," << stem << "_range.png," << stem
+      << "_intensity.png," << stem << ".pcd\n";
+}
+
+void FlashLidarSensor::write_meta() const {
+  const PinholeCamera& k = geometry_.sensor;
+  const Eigen::Quaterniond q = mount_.R_BM.normalized();
+  nlohmann::json meta = {
+      {"sensor", name_},
+      {"type", "flash_lidar"},
+      {"width", params_.width},
+      {"height", params_.height},
+      {"K", {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0}},
+      {"distortion", {{"model", "radial_k1_k2"}, {"k1", params_.k1}, {"k2", params_.k2}}},
+      {"X_BS",
+       {{"body", params_.mount_entity},
+        {"xyz_m", {params_.mount_xyz_m.x(), params_.mount_xyz_m.y(), params_.mount_xyz_m.z()}},
+        {"rpy_deg",
+         {params_.mount_rpy_deg.x(), params_.mount_rpy_deg.y(), params_.mount_rpy_deg.z()}},
+        {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+        {"optical_frame", "x right, y down, z forward; rpy 0 looks along the body +x"}}},
+      {"pixel_model", "pinhole (seed 000 Eq. 1-2): pixel centres uniform in the image plane"},
+      {"units", {{"range", "m"}, {"intensity", "12-bit counts"}, {"no_return", "NaN"}}},
+      {"params", yaml_to_json(flash_lidar_to_yaml(params_))}};
+  write_file_atomic(frame_dir_ + "/meta.json", meta.dump(2) + "\n");
+}
+
+void FlashLidarSensor::finish() {
+  if (index_) index_->commit();
+}
+
+void register_flash_lidar(Extensions& extensions) {
+  ComponentType type;
+  type.name = "flash_lidar";
+  type.description = "3-D flash LiDAR (seed 000 ASC 128x128, seed 002 Peregrine 32x128)";
+  type.resolve = [](const ConfigNode& item, const Scenario& scenario) {
+    return flash_lidar_to_yaml(parse_flash_lidar(item, scenario));
+  };
+  type.create_sensor = [](const SensorSpec& spec, const World& world, SensorRuntime& runtime) {
+    return std::make_unique<FlashLidarSensor>(spec, world, runtime);
+  };
+  extensions.sensors.add(std::move(type));
+}
+
+}  // namespace vtr

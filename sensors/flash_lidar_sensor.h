@@ -1,0 +1,62 @@
+// The flash LiDAR as a run-time sensor: mount, render, measurement model, recording.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/atomic_file.h"
+#include "engine/extensions.h"
+#include "engine/random_stream.h"
+#include "sensors/flash_lidar_model.h"
+#include "sensors/sensor_mount.h"
+
+namespace vtr {
+
+/// One flash LiDAR of a run. Buffers are allocated once; capture() allocates nothing unless the
+/// frame is recorded.
+class FlashLidarSensor final : public SimSensor {
+ public:
+  /// Throws RunFailure if the mount body does not exist in the world.
+  FlashLidarSensor(const SensorSpec& spec, const World& world, SensorRuntime& runtime);
+
+  const std::string& name() const override { return name_; }
+  std::int64_t stride_steps() const override { return stride_; }
+  void capture(const World& world) override;
+  void finish() override;
+  std::uint64_t frame_count() const override { return frames_; }
+
+  /// The last frame taken.
+  const FlashLidarFrame& last_frame() const { return frame_; }
+  /// Resolved parameters.
+  const FlashLidarParams& params() const { return params_; }
+
+ private:
+  void record(const FlashLidarFrame& frame);
+  void write_meta() const;
+
+  std::string name_;
+  FlashLidarParams params_;
+  FlashLidarGeometry geometry_;
+  SensorMount mount_;
+  std::size_t body_ = 0;
+  std::int64_t stride_ = 1;
+  SensorRuntime& runtime_;
+  RangeRenderer& renderer_;
+  std::size_t camera_ = 0;
+  std::vector<LidarMaterial> materials_;
+  double extinction_per_m_ = 0.0;
+  RandomStream noise_stream_;
+  LidarDefectMaps defects_;
+  IdealRangeImage rendered_;
+  std::vector<float> amplitude_;
+  FlashLidarFrame frame_;
+  std::uint64_t frames_ = 0;
+  std::string frame_dir_;
+  std::unique_ptr<StreamedFile> index_;
+};
+
+/// Registers `type: flash_lidar`.
+void register_flash_lidar(Extensions& extensions);
+
+}  // namespace vtr

@@ -1,0 +1,34 @@
+// Files of a recorded flash-LiDAR frame: NumPy .npy, PNG previews and binary PCD point clouds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sensors/frames.h"
+
+namespace vtr {
+
+/// NumPy .npy (format 1.0) bytes of a row-major float32 array of shape (rows, cols).
+std::string npy_float32_bytes(const std::vector<float>& values, int rows, int cols);
+
+/// Parses .npy bytes written by npy_float32_bytes; returns false on anything else.
+bool parse_npy_float32(const std::string& bytes, std::vector<float>& values, int& rows, int& cols);
+
+/// Range as float32 with NaN where there is no return (what *_range.npy holds).
+std::vector<float> lidar_range_image(const FlashLidarFrame& frame);
+/// Intensity as float32 counts with NaN where there is no return (*_intensity.npy).
+std::vector<float> lidar_intensity_image(const FlashLidarFrame& frame);
+
+/// PNG bytes of the range colour-coded from 0 (red) to max_range_m (blue) like seed 000
+/// Fig. 14d; black = no return.
+std::string lidar_range_png(const FlashLidarFrame& frame, double max_range_m);
+/// PNG bytes of the intensity, grey 0..4095 counts; black = no return.
+std::string lidar_intensity_png(const FlashLidarFrame& frame);
+
+/// Binary PCD (v0.7) bytes of points (sensor optical frame, metres) with an intensity field.
+std::string pcd_binary_bytes(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<float>& intensity);
+
+}  // namespace vtr

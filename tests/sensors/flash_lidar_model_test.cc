@@ -1,0 +1,224 @@
+// Flash-LiDAR measurement model against its closed forms (no renderer needed).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sensors/flash_lidar_model.h"
+
+namespace vtr {
+namespace {
+
+const LidarMaterial kDiffuse{0.5, false};
+const LidarMaterial kTape{0.9, true};
+const LidarMaterial kCarpet{0.08, false};
+
+// A synthetic render: every pixel sees material 0 at `range` with normal incidence.
+IdealRangeImage flat_render(int w, int h, float range, float cos_incidence = 1.f) {
+  IdealRangeImage img;
+  img.resize(w, h);
+  std::fill(img.range_m.begin(), img.range_m.end(), range);
+  std::fill(img.cos_incidence.begin(), img.cos_incidence.end(), cos_incidence);
+  std::fill(img.material_index.begin(), img.material_index.end(), 0);
+  std::fill(img.object_id.begin(), img.object_id.end(), 1u);
+  return img;
+}
+
+struct Pipeline {
+  FlashLidarParams params;
+  FlashLidarGeometry geometry;
+  FlashLidarFrame frame;
+  LidarDefectMaps defects;
+  std::vector<float> amplitude;
+
+  explicit Pipeline(const FlashLidarParams& p, std::uint64_t seed = 1) : params(p) {
+    geometry = make_flash_lidar_geometry(params);
+    init_lidar_frame(params, geometry, frame);
+    RandomStream defect_stream(seed, "defects");
+    defects = draw_lidar_defects(frame.size(), params.noise, defect_stream);
+  }
+  void run(const IdealRangeImage& img, const std::vector<LidarMaterial>& materials,
+           RandomStream& rng, double extinction_per_m = 0.0) {
+    lidar_ideal_stage(img, geometry, params, materials, extinction_per_m, amplitude, frame);
+    lidar_detection_stage(amplitude, params, defects, rng, frame);
+  }
+};
+
+FlashLidarParams quiet_params() {
+  FlashLidarParams p = flash_lidar_preset("asc_128");
+  p.noise.range_sigma_m = 0.0;
+  p.noise.range_sigma_per_m = 0.0;
+  p.noise.range_walk_enabled = false;
+  p.noise.quantization_m = 0.0;
+  p.noise.dead_pixel_fraction = 0.0;
+  p.noise.gain_nonuniformity = 0.0;
+  return p;
+}
+
+TEST(FlashLidarModel, AmplitudeFallsAsInverseSquareAndWithExtinction) {
+  LidarLaserParams laser;
+  const double a5 = lidar_return_amplitude(laser, kDiffuse, 1.0, 5.0, 0.0);
+  const double a10 = lidar_return_amplitude(laser, kDiffuse, 1.0, 10.0, 0.0);
+  EXPECT_NEAR(a5 / a10, 4.0, 1e-12);
+  EXPECT_NEAR(a5, 2.0e5 * 0.5 / 25.0, 1e-9);  // K rho / r^2
+  // Beer-Lambert, two-way: 0.905 /km (seed 002 Eq. 2) over 100 m -> exp(-2 * 0.0905).
+  const double fog = lidar_return_amplitude(laser, kDiffuse, 1.0, 100.0, 0.905e-3);
+  EXPECT_NEAR(fog / lidar_return_amplitude(laser, kDiffuse, 1.0, 100.0, 0.0), std::exp(-0.181),
+              1e-12);
+  // Lambert: cos 60 deg halves the return.
+  EXPECT_NEAR(lidar_return_amplitude(laser, kDiffuse, 0.5, 5.0, 0.0) / a5, 0.5, 1e-12);
+  // Gain, ND and energy multiply.
+  laser.nd_transmission = 1e-4;
+  laser.pulse_energy = 0.01;
+  EXPECT_NEAR(lidar_return_amplitude(laser, kDiffuse, 1.0, 5.0, 0.0) / a5, 1e-6, 1e-18);
+}
+
+TEST(FlashLidarModel, RetroTapeOutshinesCarpetSoOnlyTheDrogueSurvivesLowGain) {
+  LidarLaserParams laser;
+  const double tape = lidar_return_amplitude(laser, kTape, std::cos(30 * M_PI / 180), 10.0, 0.0);
+  const double carpet =
+      lidar_return_amplitude(laser, kCarpet, std::cos(30 * M_PI / 180), 10.0, 0.0);
+  EXPECT_GT(tape / carpet, 1000.0);  // orders of magnitude, seed 000 Fig. 6
+  // Sensor-in-the-loop (seed 000 Sec. 2.4): attenuate until the carpet drops below threshold
+  // while the tape still clears it with margin.
+  laser.nd_transmission = 1e-3;
+  const double threshold = laser.detection_threshold_counts;
+  EXPECT_LT(lidar_return_amplitude(laser, kCarpet, 0.3, 3.0, 0.0), threshold);
+  EXPECT_GT(lidar_return_amplitude(laser, kTape, 0.5, 15.24, 0.0), 3.0 * threshold);
+}
+
+TEST(FlashLidarModel, GaussianRangeNoiseSigmaIsAPlusBR) {
+  FlashLidarParams p = quiet_params();
+  p.noise.range_sigma_m = 0.04;
+  p.noise.range_sigma_per_m = 0.01;
+  Pipeline pipe(p);
+  RandomStream rng(9, "noise");
+  const double range = 20.0;
+  const double expected = 0.04 + 0.01 * range;
+  double sum = 0, sum2 = 0;
+  std::size_t n = 0;
+  for (int frame = 0; frame < 8; ++frame) {  // 8 x 16384 = 131072 samples
+    pipe.run(flat_render(128, 128, range), {kDiffuse}, rng);
+    for (std::size_t i = 0; i < pipe.frame.size(); ++i) {
+      const double e = pipe.frame.range_m[i] - range;
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  ASSERT_GE(n, 100000u);
+  const double mean = sum / n;
+  const double sigma = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(sigma, expected, 0.03 * expected);
+  EXPECT_NEAR(mean, 0.0, 4.0 * expected / std::sqrt(static_cast<double>(n)));
+}
+
+TEST(FlashLidarModel, RangeWalkReadsWeakReturnsLongAndSaturatedOnesWalkFree) {
+  FlashLidarParams p = quiet_params();
+  p.noise.range_walk_enabled = true;
+  p.noise.rise_time_s = 2e-9;
+  Pipeline pipe(p);
+  RandomStream rng(1, "noise");
+  // Amplitude 40 counts (2x threshold 20): walk = (c/2) 2 ns (20 / 40) = 0.14990 m.
+  const double r = std::sqrt(2.0e5 * 0.5 / 40.0);
+  pipe.run(flat_render(128, 128, static_cast<float>(r)), {kDiffuse}, rng);
+  const double walk = 0.5 * 299792458.0 * 2e-9 * 0.5;
+  EXPECT_NEAR(pipe.frame.range_m[100] - r, walk, 1e-5);
+  EXPECT_GT(pipe.frame.range_m[100], r);  // reads long
+  EXPECT_NEAR(lidar_range_walk_m(2e-9, 20, 40), walk, 1e-12);
+  // Close in, the same target saturates: the interpolated estimate has no walk.
+  pipe.run(flat_render(128, 128, 1.0f), {kDiffuse}, rng);
+  EXPECT_TRUE(pipe.frame.flags[100] & kLidarSaturated);
+  EXPECT_NEAR(pipe.frame.range_m[100], 1.0, 1e-6);
+}
+
+TEST(FlashLidarModel, SaturationClipsAt12BitsAndIsFlagged) {
+  FlashLidarParams p = quiet_params();
+  Pipeline pipe(p);
+  RandomStream rng(1, "noise");
+  pipe.run(flat_render(128, 128, 2.0f), {kDiffuse}, rng);  // 2e5 * 0.5 / 4 = 25000 counts
+  EXPECT_EQ(pipe.frame.intensity_counts[0], 4095);
+  EXPECT_EQ(pipe.frame.flags[0], kLidarValid | kLidarSaturated);
+  pipe.run(flat_render(128, 128, 20.0f), {kDiffuse}, rng);  // 250 counts
+  EXPECT_EQ(pipe.frame.intensity_counts[0], 250);
+  EXPECT_EQ(pipe.frame.flags[0], kLidarValid);
+  pipe.run(flat_render(128, 128, 80.0f), {kDiffuse}, rng);  // 15.6 counts < threshold 20
+  EXPECT_EQ(pipe.frame.flags[0], kLidarNoReturn);
+  EXPECT_TRUE(std::isnan(pipe.frame.range_m[0]));
+  EXPECT_NEAR(pipe.frame.ideal_range_m[0], 80.0, 1e-6);  // the truth is kept
+}
+
+TEST(FlashLidarModel, DeadPixelFractionAndDropouts) {
+  FlashLidarParams p = quiet_params();
+  p.width = p.height = 512;
+  p.noise.dead_pixel_fraction = 0.01;
+  Pipeline pipe(p);
+  RandomStream rng(1, "noise");
+  pipe.run(flat_render(512, 512, 10.0f), {kDiffuse}, rng);
+  std::size_t dead = 0;
+  for (auto f : pipe.frame.flags) dead += (f & kLidarDead) != 0;
+  const double n = 512.0 * 512.0, expected = 0.01 * n;
+  EXPECT_NEAR(dead, expected, 4.0 * std::sqrt(expected * 0.99));  // binomial, 4 sigma
+  // The map is fixed: the next frame has the same dead pixels.
+  const auto flags = pipe.frame.flags;
+  pipe.run(flat_render(512, 512, 10.0f), {kDiffuse}, rng);
+  EXPECT_EQ(flags, pipe.frame.flags);
+  // Dropouts are drawn per frame.
+  p.noise.dead_pixel_fraction = 0.0;
+  p.noise.dropout_probability = 0.05;
+  Pipeline drop(p);
+  drop.run(flat_render(512, 512, 10.0f), {kDiffuse}, rng);
+  std::size_t lost = 0;
+  for (auto f : drop.frame.flags) lost += f == kLidarNoReturn;
+  EXPECT_NEAR(lost, 0.05 * n, 4.0 * std::sqrt(0.05 * 0.95 * n));
+}
+
+TEST(FlashLidarModel, QuantisationSnapsToThe2ToMinus6FootQuantum) {
+  FlashLidarParams p = quiet_params();
+  p.noise.quantization_m = 0.0047625;
+  Pipeline pipe(p);
+  RandomStream rng(1, "noise");
+  pipe.run(flat_render(128, 128, 10.0012f), {kDiffuse}, rng);
+  const double q = pipe.frame.range_m[5] / 0.0047625;
+  EXPECT_NEAR(q, std::round(q), 1e-3);
+  EXPECT_NEAR(pipe.frame.range_m[5], 10.0012, 0.0047625 / 2 + 1e-6);
+}
+
+TEST(FlashLidarModel, SameSeedSameBytesOtherSeedOtherNoiseSameIdeal) {
+  FlashLidarParams p = flash_lidar_preset("asc_128");
+  auto run = [&](std::uint64_t seed) {
+    Pipeline pipe(p, seed);
+    RandomStream rng(seed, "sensor/lidar/noise");
+    pipe.run(flat_render(128, 128, 12.0f, 0.8f), {kDiffuse}, rng);
+    return pipe.frame;
+  };
+  const FlashLidarFrame a = run(3), b = run(3), c = run(4);
+  EXPECT_EQ(0, std::memcmp(a.range_m.data(), b.range_m.data(), a.range_m.size() * sizeof(float)));
+  EXPECT_EQ(a.flags, b.flags);
+  EXPECT_EQ(a.intensity_counts, b.intensity_counts);
+  EXPECT_NE(0, std::memcmp(a.range_m.data(), c.range_m.data(), a.range_m.size() * sizeof(float)));
+  EXPECT_EQ(0,
+            std::memcmp(a.ideal_range_m.data(), c.ideal_range_m.data(), a.size() * sizeof(float)));
+}
+
+TEST(FlashLidarModel, DistortedGeometrySamplesTheUndistortedRay) {
+  FlashLidarParams p = quiet_params();
+  p.k1 = -0.15;  // barrel
+  const FlashLidarGeometry g = make_flash_lidar_geometry(p);
+  EXPECT_GT(g.render.width, p.width);  // the undistorted rays span more than the sensor grid
+  for (std::int32_t index : g.render_pixel) ASSERT_GE(index, 0);
+  // Corner pixel: its render pixel's ray direction matches undistort(distorted corner ray) to
+  // within half a render pixel.
+  const double xd = (0 + 0.5 - g.sensor.cx) / g.sensor.fx,
+               yd = (0 + 0.5 - g.sensor.cy) / g.sensor.fy;
+  const int render_col = g.render_pixel[0] % g.render.width,
+            render_row = g.render_pixel[0] / g.render.width;
+  const double xr = (render_col + 0.5 - g.render.cx) / g.render.fx;
+  const double yr = (render_row + 0.5 - g.render.cy) / g.render.fy;
+  const double r2 = xr * xr + yr * yr;
+  EXPECT_NEAR(xr * (1 + p.k1 * r2), xd, 0.6 / g.render.fx);
+  EXPECT_NEAR(yr * (1 + p.k1 * r2), yd, 0.6 / g.render.fy);
+}
+
+}  // namespace
+}  // namespace vtr

@@ -1,0 +1,131 @@
+// The flash LiDAR inside a run: scenario keys, recorded files, determinism (label: render).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/runner.h"
+#include "sensors/lidar_frame_io.h"
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kPlateScenario = R"(
+name: plate
+duration_s: 0.2
+physics: {dt_s: 0.01}
+materials:
+  board: {reflectivity: 0.6}
+entities:
+  - name: rig
+    shape: {box: {size_m: [0.1, 0.1, 0.1]}}
+  - name: plate
+    shape: {box: {size_m: [0.02, 30, 30]}}
+    pose: {xyz_m: [12.01, 0, 0]}
+    material: board
+sensors:
+  - name: lidar
+    type: flash_lidar
+    preset: peregrine_32x128
+    mount: {entity: rig, xyz_m: [0.06, 0, 0]}   # just ahead of the rig's front face
+    rate_hz: 10
+    noise: {enabled: false}
+    record: true
+)";
+
+TEST(FlashLidarSensor, PresetDefaultsAndOverridesResolve) {
+  const Scenario s = test::load_text(kPlateScenario);
+  const YAML::Node& p = s.sensors.at(0).params;
+  EXPECT_EQ(p["resolution"][0].as<int>(), 128);
+  EXPECT_EQ(p["resolution"][1].as<int>(), 32);
+  EXPECT_DOUBLE_EQ(p["fov_deg"][0].as<double>(), 15.0);
+  EXPECT_NEAR(p["fov_deg"][1].as<double>(),
+              2 * std::atan(std::tan(7.5 * M_PI / 180) / 4) * 180 / M_PI, 1e-12);
+  EXPECT_NEAR(p["max_range_m"].as<double>(), 1023.984375 * 0.3048, 1e-3);
+  EXPECT_FALSE(p["noise"]["enabled"].as<bool>());
+  ScenarioOverrides o;
+  o.set = {"sensors.lidar.fov_deg=9", "sensors.lidar.noise.range_sigma_m=0.2"};
+  const Scenario t = test::load_text(kPlateScenario, o);
+  EXPECT_DOUBLE_EQ(t.sensors[0].params["fov_deg"][0].as<double>(), 9.0);
+  EXPECT_DOUBLE_EQ(t.sensors[0].params["noise"]["range_sigma_m"].as<double>(), 0.2);
+  o.set = {"sensors.lidar.rate_hz=30"};
+  EXPECT_NE(test::load_error(kPlateScenario, o).find("rate_hz: must divide the physics rate"),
+            std::string::npos);
+}
+
+TEST(FlashLidarSensor, RecordsFramesThatMatchThePlateGeometry) {
+  const std::string dir = test::make_temp_dir("lidar-plate");
+  RunOptions options;
+  options.run_dir = dir;
+  const RunSummary summary =
+      run_scenario(test::load_text(kPlateScenario), test::extensions(), options);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  EXPECT_EQ(summary.frames["lidar"], 3);  // t = 0, 0.1, 0.2 s at 10 Hz
+  const std::string frames = dir + "/frames/lidar/";
+  const auto meta = nlohmann::json::parse(test::read_file(frames + "meta.json"));
+  EXPECT_EQ(meta["width"], 128);
+  EXPECT_EQ(meta["height"], 32);
+  const double fx = meta["K"][0], cx = meta["K"][2], fy = meta["K"][4], cy = meta["K"][5];
+  EXPECT_NEAR(fx, 64 / std::tan(7.5 * M_PI / 180), 1e-9);
+  std::vector<float> range;
+  int rows = 0, cols = 0;
+  ASSERT_TRUE(parse_npy_float32(test::read_file(frames + "000001_range.npy"), range, rows, cols));
+  ASSERT_EQ(rows, 32);
+  ASSERT_EQ(cols, 128);
+  double worst = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double x = (c + 0.5 - cx) / fx, y = (r + 0.5 - cy) / fy;
+      const double expected = 11.94 * std::sqrt(1 + x * x + y * y);  // plate face 11.94 m ahead
+      const float measured = range[static_cast<std::size_t>(r) * cols + c];
+      ASSERT_TRUE(std::isfinite(measured)) << r << "," << c;
+      worst = std::max(worst, std::abs(measured - expected));
+    }
+  }
+  EXPECT_LT(worst, 0.001);
+  for (const char* f :
+       {"000002_intensity.npy", "000002_range.png", "000002_intensity.png", "000002.pcd"}) {
+    EXPECT_TRUE(fs::exists(frames + f)) << f;
+  }
+  std::ifstream index(frames + "index.csv");
+  std::string header, row;
+  std::getline(index, header);
+  EXPECT_EQ(header.substr(0, 30), "seq,t_s,x_m,y_m,z_m,qw,qx,qy,q");
+  int n = 0;
+  while (std::getline(index, row)) ++n;
+  EXPECT_EQ(n, 3);
+  const std::string pcd = test::read_file(frames + "000000.pcd");
+  EXPECT_NE(pcd.find("POINTS 4096\n"), std::string::npos);  // every pixel sees the plate
+}
+
+TEST(FlashLidarSensor, SameSeedSameFrameBytesOtherSeedOtherNoise) {
+  const std::string base = test::make_temp_dir("lidar-det");
+  std::string out;
+  for (const char* run : {"a", "b"}) {
+    ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) +
+                              " run flash_lidar_demo --set duration_s=0.2 --out " + base + "/" +
+                              run + " 2>/dev/null"),
+              0);
+  }
+  ASSERT_EQ(test::run_shell(std::string(VTR_BINARY) +
+                            " run flash_lidar_demo --set duration_s=0.2 --seed 99 --out " + base +
+                            "/c 2>/dev/null"),
+            0);
+  for (const char* f :
+       {"000003_range.npy", "000003_intensity.npy", "000003.pcd", "index.csv", "meta.json"}) {
+    const std::string a = test::read_file(base + "/a/frames/lidar/" + f);
+    ASSERT_FALSE(a.empty()) << f;
+    EXPECT_TRUE(a == test::read_file(base + "/b/frames/lidar/" + f)) << f;
+  }
+  EXPECT_FALSE(test::read_file(base + "/a/frames/lidar/000003_range.npy") ==
+               test::read_file(base + "/c/frames/lidar/000003_range.npy"));
+  EXPECT_TRUE(test::read_file(base + "/a/truth.csv") == test::read_file(base + "/c/truth.csv"));
+}
+
+}  // namespace
+}  // namespace vtr
