@@ -37,7 +37,9 @@ struct WorldSpec {
 
 /// Air along the sensor lines of sight (later: density, temperature for models).
 struct AtmosphereSpec {
-  double extinction_per_km = 0.0;  ///< Beer-Lambert extinction coefficient alpha, 1/km (>= 0)
+  /// Beer-Lambert extinction coefficient alpha, 1/km (>= 0; seed 002 Sec. 2.3.3.3). YAML may give
+  /// `fog_visibility_m` V instead: alpha = 3.912 / V (Koschmieder).
+  double extinction_per_km = 0.0;
 };
 
 /// Wind disturbance model. Only "none" exists until the turbulence issue lands.

@@ -72,6 +72,15 @@ EnvironmentSpec load_environment(const ConfigNode& node) {
   atmosphere.expect_map();
   e.atmosphere.extinction_per_km = atmosphere.get<double>("extinction_per_km", 0.0);
   atmosphere.check(e.atmosphere.extinction_per_km >= 0.0, "extinction_per_km", "must be >= 0");
+  if (atmosphere.has("fog_visibility_m")) {
+    // Koschmieder: visibility V (5 % contrast) <-> extinction alpha = -ln(0.05) / V = 3.912 / V.
+    atmosphere.check(!atmosphere.has("extinction_per_km") || e.atmosphere.extinction_per_km == 0.0,
+                     "fog_visibility_m",
+                     "give either fog_visibility_m or extinction_per_km, not both");
+    const double visibility_m = atmosphere.require<double>("fog_visibility_m");
+    atmosphere.check(visibility_m > 0.0, "fog_visibility_m", "must be > 0 metres");
+    e.atmosphere.extinction_per_km = 3.912 / (visibility_m / 1000.0);
+  }
   atmosphere.reject_unknown_keys();
   const ConfigNode turbulence = node.child_or_null("turbulence");
   turbulence.expect_map();

@@ -10,5 +10,6 @@ vtr_library(vtr_sensors
   flash_lidar_params.cc
   flash_lidar_sensor.cc
   lidar_frame_io.cc
+  peregrine_codec.cc
   sensor_mount.cc)
 target_link_libraries(vtr_sensors PUBLIC vtr_frames vtr_engine vtr_perception Eigen3::Eigen PRIVATE ${STB_LIBRARY})

@@ -35,6 +35,14 @@ TEST(ScenarioValidation, MinimalScenarioLoadsWithDefaults) {
   EXPECT_EQ(s.truth_stride_steps(), 10);
 }
 
+TEST(ScenarioValidation, FogVisibilityBecomesExtinction) {
+  const Scenario s =
+      test::load_text("name: f\nenvironment: {atmosphere: {fog_visibility_m: 200}}\n");
+  EXPECT_NEAR(s.environment.atmosphere.extinction_per_km, 3.912 / 0.2, 1e-12);
+  expect_error("name: f\nenvironment: {atmosphere: {fog_visibility_m: 0}}\n",
+               "test.yaml:2:46: environment.atmosphere.fog_visibility_m:", "must be > 0 metres");
+}
+
 TEST(ScenarioValidation, UnknownKeyWithDidYouMean) {
   expect_error(
       "name: a\nphysics:\n  dt_s: 0.001\n  substep: 2\n",
