@@ -54,6 +54,14 @@ struct BodyState {
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< orientation
   Eigen::Vector3d v_WB_mps = Eigen::Vector3d::Zero();        ///< linear velocity, m/s
   Eigen::Vector3d w_WB_radps = Eigen::Vector3d::Zero();      ///< angular velocity, rad/s
+
+  /// The pose X_WB as a rigid transform (metres).
+  Eigen::Isometry3d pose() const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q_WB.normalized().toRotationMatrix();
+    X.translation() = p_WB_m;
+    return X;
+  }
 };
 
 /// Bullet discrete-dynamics world with fixed stepping. Not copyable.

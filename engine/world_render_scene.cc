@@ -3,16 +3,6 @@
 #include <algorithm>
 
 namespace vtr {
-namespace {
-
-Eigen::Isometry3d pose_of(const BodyState& s) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = s.q_WB.normalized().toRotationMatrix();
-  X.translation() = s.p_WB_m;
-  return X;
-}
-
-}  // namespace
 
 WorldRenderScene::WorldRenderScene(const World& world,
                                    const std::vector<std::string>& material_names,
@@ -30,7 +20,7 @@ WorldRenderScene::WorldRenderScene(const World& world,
     const auto material_index = static_cast<std::uint16_t>(material - material_names.begin());
     const std::size_t object =
         renderer_.add_object(it->second, object_id_of_body(i), material_index);
-    renderer_.set_object_pose(object, pose_of(world.state(i)));
+    renderer_.set_object_pose(object, world.state(i).pose());
     if (world.body_kind(i) != BodyKind::kStatic) moving_.push_back({i, object});
   }
 }
@@ -38,7 +28,7 @@ WorldRenderScene::WorldRenderScene(const World& world,
 void WorldRenderScene::sync(const World& world) {
   if (world.step_index() == synced_step_) return;
   synced_step_ = world.step_index();
-  for (const Placed& p : moving_) renderer_.set_object_pose(p.object, pose_of(world.state(p.body)));
+  for (const Placed& p : moving_) renderer_.set_object_pose(p.object, world.state(p.body).pose());
 }
 
 }  // namespace vtr

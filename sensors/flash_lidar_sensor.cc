@@ -13,14 +13,6 @@
 namespace vtr {
 namespace {
 
-Eigen::Isometry3d body_pose(const World& world, std::size_t body) {
-  const BodyState s = world.state(body);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = s.q_WB.normalized().toRotationMatrix();
-  X.translation() = s.p_WB_m;
-  return X;
-}
-
 nlohmann::json yaml_to_json(const YAML::Node& node) {
   if (node.IsMap()) {
     nlohmann::json j = nlohmann::json::object();
@@ -86,7 +78,7 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
 }
 
 void FlashLidarSensor::capture(const World& world) {
-  const Eigen::Isometry3d X_WS = optical_pose_in_world(body_pose(world, body_), mount_);
+  const Eigen::Isometry3d X_WS = optical_pose_in_world(world.state(body_).pose(), mount_);
   runtime_.sync_scene(world);
   renderer_.render(camera_, X_WS, rendered_);
   lidar_ideal_stage(rendered_, geometry_, params_, materials_, extinction_per_m_, amplitude_,

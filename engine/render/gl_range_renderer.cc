@@ -69,7 +69,7 @@ Matrix4f projection(const PinholeCamera& c) {
   return p;
 }
 
-class GlRangeRenderer final : public RangeRenderer {
+class GlRangeRenderer final : public PlacedObjectRenderer {
  public:
   GlRangeRenderer() {
     make_osmesa_context_current();
@@ -131,16 +131,6 @@ class GlRangeRenderer final : public RangeRenderer {
     return meshes_.size() - 1;
   }
 
-  std::size_t add_object(std::size_t mesh, std::uint32_t object_id,
-                         std::uint16_t material_index) override {
-    objects_.push_back({mesh, object_id, material_index, Eigen::Isometry3d::Identity()});
-    return objects_.size() - 1;
-  }
-
-  void set_object_pose(std::size_t object, const Eigen::Isometry3d& X_WO) override {
-    objects_[object].X_WO = X_WO;
-  }
-
   std::size_t add_camera(const PinholeCamera& camera) override {
     make_osmesa_context_current();
     Camera c;
@@ -183,7 +173,7 @@ class GlRangeRenderer final : public RangeRenderer {
     glUniformMatrix4fv(u_projection_, 1, GL_FALSE, camera.projection.data());
     const Eigen::Isometry3d X_CW = X_WC.inverse();
     stats_ = {};
-    for (const Object& object : objects_) {
+    for (const PlacedObject& object : objects_) {
       const Mesh& mesh = meshes_[object.mesh];
       // Compose in double so that large world coordinates keep their precision.
       const Eigen::Isometry3d X_CO = X_CW * object.X_WO;
@@ -213,19 +203,11 @@ class GlRangeRenderer final : public RangeRenderer {
     }
   }
 
-  RenderStats last_stats() const override { return stats_; }
-
  private:
   struct Mesh {
     GLuint vao = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
     BoundingSphere bounds;
-  };
-  struct Object {
-    std::size_t mesh;
-    std::uint32_t object_id;
-    std::uint16_t material_index;
-    Eigen::Isometry3d X_WO;
   };
   struct Camera {
     PinholeCamera model;
@@ -238,9 +220,7 @@ class GlRangeRenderer final : public RangeRenderer {
   GLuint program_ = 0;
   GLint u_model_view_ = -1, u_projection_ = -1, u_ids_ = -1;
   std::vector<Mesh> meshes_;
-  std::vector<Object> objects_;
   std::vector<Camera> cameras_;
-  RenderStats stats_;
 };
 
 }  // namespace

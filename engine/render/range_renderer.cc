@@ -25,6 +25,16 @@ void IdealRangeImage::resize(int new_width, int new_height) {
   object_id.resize(n);
 }
 
+std::size_t PlacedObjectRenderer::add_object(std::size_t mesh, std::uint32_t object_id,
+                                             std::uint16_t material_index) {
+  objects_.push_back({mesh, object_id, material_index, Eigen::Isometry3d::Identity()});
+  return objects_.size() - 1;
+}
+
+void PlacedObjectRenderer::set_object_pose(std::size_t object, const Eigen::Isometry3d& X_WO) {
+  objects_[object].X_WO = X_WO;
+}
+
 BoundingSphere bounding_sphere(const TriangleMesh& mesh) {
   BoundingSphere s;
   if (mesh.positions_m.empty()) return s;

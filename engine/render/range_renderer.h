@@ -66,6 +66,26 @@ class RangeRenderer {
   virtual RenderStats last_stats() const = 0;
 };
 
+/// Object bookkeeping shared by the implementations: placement, poses and render counters.
+class PlacedObjectRenderer : public RangeRenderer {
+ public:
+  std::size_t add_object(std::size_t mesh, std::uint32_t object_id,
+                         std::uint16_t material_index) final;
+  void set_object_pose(std::size_t object, const Eigen::Isometry3d& X_WO) final;
+  RenderStats last_stats() const final { return stats_; }
+
+ protected:
+  /// One placed instance of a mesh.
+  struct PlacedObject {
+    std::size_t mesh = 0;                                    ///< mesh handle
+    std::uint32_t object_id = 0;                             ///< reported id (> 0)
+    std::uint16_t material_index = 0;                        ///< reported material
+    Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< pose in the world
+  };
+  std::vector<PlacedObject> objects_;  ///< in add_object() order
+  RenderStats stats_;                  ///< filled by render()
+};
+
 /// Bounding sphere of a mesh in its own frame (centre of the bounding box, enclosing radius).
 struct BoundingSphere {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< metres, mesh frame

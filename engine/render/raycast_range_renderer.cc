@@ -6,20 +6,12 @@
 namespace vtr {
 namespace {
 
-class RaycastRangeRenderer final : public RangeRenderer {
+class RaycastRangeRenderer final : public PlacedObjectRenderer {
  public:
   std::size_t add_mesh(const TriangleMesh& mesh) override {
     meshes_.push_back(mesh);
     bounds_.push_back(bounding_sphere(mesh));
     return meshes_.size() - 1;
-  }
-  std::size_t add_object(std::size_t mesh, std::uint32_t object_id,
-                         std::uint16_t material_index) override {
-    objects_.push_back({mesh, object_id, material_index, Eigen::Isometry3d::Identity()});
-    return objects_.size() - 1;
-  }
-  void set_object_pose(std::size_t object, const Eigen::Isometry3d& X_WO) override {
-    objects_[object].X_WO = X_WO;
   }
   std::size_t add_camera(const PinholeCamera& camera) override {
     cameras_.push_back(camera);
@@ -37,7 +29,7 @@ class RaycastRangeRenderer final : public RangeRenderer {
     std::vector<double> best(out.range_m.size(), std::numeric_limits<double>::infinity());
     stats_ = {};
     const Eigen::Isometry3d X_CW = X_WC.inverse();
-    for (const Object& object : objects_) {
+    for (const PlacedObject& object : objects_) {
       const Eigen::Isometry3d X_CO = X_CW * object.X_WO;
       const BoundingSphere& b = bounds_[object.mesh];
       if (!sphere_in_frustum(c, X_CO * b.centre, b.radius_m)) {
@@ -80,20 +72,10 @@ class RaycastRangeRenderer final : public RangeRenderer {
     }
   }
 
-  RenderStats last_stats() const override { return stats_; }
-
  private:
-  struct Object {
-    std::size_t mesh;
-    std::uint32_t object_id;
-    std::uint16_t material_index;
-    Eigen::Isometry3d X_WO;
-  };
   std::vector<TriangleMesh> meshes_;
   std::vector<BoundingSphere> bounds_;
-  std::vector<Object> objects_;
   std::vector<PinholeCamera> cameras_;
-  RenderStats stats_;
 };
 
 }  // namespace
