@@ -20,13 +20,19 @@ std::string format_vector(const Eigen::Vector3d& v) {
          "]";
 }
 
-// Throws RunFailure when a moving body holds NaN/Inf or has left the world bounds.
+}  // namespace
+
 void check_world_health(const World& world, const WorldSpec& bounds) {
   for (std::size_t i = 0; i < world.body_count(); ++i) {
     if (world.body_kind(i) == BodyKind::kStatic) continue;
     const BodyState s = world.state(i);
     const bool finite = s.p_WB_m.allFinite() && s.q_WB.coeffs().allFinite() &&
                         s.v_WB_mps.allFinite() && s.w_WB_radps.allFinite();
+    if (world.body_simulation_disabled(i)) {
+      throw RunFailure("body '" + world.body_name(i) +
+                       "' was dropped by Bullet at t = " + format_number(world.time_s()) +
+                       " s (its bounding box overflowed): physics blew up");
+    }
     if (!finite) {
       throw RunFailure("body '" + world.body_name(i) +
                        "' has a non-finite state (NaN/Inf) at t = " +
@@ -42,6 +48,8 @@ void check_world_health(const World& world, const WorldSpec& bounds) {
     }
   }
 }
+
+namespace {
 
 nlohmann::json world_metrics(const World& world) {
   double max_speed = 0.0;
@@ -116,7 +124,6 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   World world(scenario.physics);
   spawn_entities(scenario, extensions, world);
   RunRecorder recorder(options.run_dir, scenario, world);
-  SensorSet sensors(scenario, extensions, world, options.run_dir);
   recorder.record_event(0.0, "run_start",
                         {{"scenario", scenario.name},
                          {"seed", scenario.seed},
@@ -127,7 +134,10 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   const std::int64_t total = scenario.step_count();
   const std::int64_t stride = scenario.truth_stride_steps();
   const std::int64_t progress_every = std::max<std::int64_t>(1, total / 100);
+  std::unique_ptr<SensorSet> sensor_set;
   try {
+    sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options.run_dir);
+    SensorSet& sensors = *sensor_set;
     check_world_health(world, scenario.world);
     recorder.record_truth(world);
     sensors.capture_due(world);
@@ -153,7 +163,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   summary.steps = world.step_index();
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
-  summary.frames = sensors.finish();
+  if (sensor_set) summary.frames = sensor_set->finish();
   recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

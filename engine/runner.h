@@ -8,6 +8,7 @@
 #include "engine/extensions.h"
 #include "engine/recorder.h"
 #include "engine/scenario.h"
+#include "engine/world.h"
 
 namespace vtr {
 
@@ -23,6 +24,10 @@ struct RunOptions {
 /// Throws std::runtime_error only for I/O failures of the run directory.
 RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
                         const RunOptions& options);
+
+/// Throws RunFailure when a moving body holds NaN/Inf, was dropped by Bullet, or has left the
+/// world bounds (checked after every step).
+void check_world_health(const World& world, const WorldSpec& bounds);
 
 /// Exit code for a summary: 0 ok, 1 error, 130 interrupted.
 int exit_code_for(const RunSummary& summary);

@@ -124,6 +124,10 @@ std::optional<std::size_t> World::find_body(const std::string& name) const {
   return it->second;
 }
 
+bool World::body_simulation_disabled(std::size_t index) const {
+  return bodies_[index].body->getActivationState() == DISABLE_SIMULATION;
+}
+
 BodyState World::state(std::size_t index) const {
   const Body& body = bodies_[index];
   BodyState s;

@@ -104,6 +104,8 @@ class World {
   }
   /// Index of the named body, if any.
   std::optional<std::size_t> find_body(const std::string& name) const;
+  /// True when Bullet has taken the body out of the simulation (its bounding box overflowed).
+  bool body_simulation_disabled(std::size_t index) const;
   /// Current state of a body (the scripted state for kinematic bodies).
   BodyState state(std::size_t index) const;
   /// The Bullet body, for models that attach constraints or apply forces.

@@ -1,4 +1,5 @@
 // Atomic outputs and the run directory layout, including runs that fail at run time.
+#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -6,7 +7,9 @@
 #include <sstream>
 
 #include "engine/atomic_file.h"
+#include "engine/input_error.h"
 #include "engine/runner.h"
+#include "engine/spawn.h"
 #include "tests/test_support.h"
 
 namespace vtr {
@@ -72,6 +75,66 @@ record: {truth_rate_hz: 100}
   }
   EXPECT_EQ(summary_json["steps"], 100);
   EXPECT_TRUE(fs::exists(dir + "/scenario.resolved.yaml"));
+}
+
+TEST(Recorder, NonFiniteStateEndsTheRunWithAnError) {
+  // Valid but absurd input: the first step overflows the velocity to infinity.
+  const Scenario s = test::load_text(R"(
+name: overflow
+duration_s: 3
+physics: {dt_s: 1, gravity_mps2: [0, 0, 1.0e308]}
+world:
+  bounds_m: {min: [-1.0e308, -1.0e308, -1.0e308], max: [1.0e308, 1.0e308, 1.0e308]}
+entities:
+  - name: rock
+    shape: {sphere: {radius_m: 0.1}}
+    mass_kg: 1
+    velocity: {linear_mps: [0, 0, 1.0e308]}
+record: {truth_rate_hz: 1}
+)");
+  const std::string dir = test::make_temp_dir("overflow");
+  RunOptions options;
+  options.run_dir = dir;
+  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  EXPECT_EQ(summary.outcome, "error");
+  EXPECT_EQ(summary.steps, 1);
+  EXPECT_NE(summary.message.find("body 'rock' was dropped by Bullet at t = 1 s"), std::string::npos)
+      << summary.message;
+  EXPECT_EQ(test::read_file(dir + "/truth.csv").find("inf"), std::string::npos);  // never recorded
+  // A NaN that reaches a body's state is caught by the same check.
+  World world(s.physics);
+  spawn_entities(s, test::extensions(), world);
+  world.bullet_body(0)->setLinearVelocity(btVector3(0, std::nan(""), 0));
+  try {
+    check_world_health(world, s.world);
+    ADD_FAILURE() << "no failure for a NaN velocity";
+  } catch (const RunFailure& failure) {
+    EXPECT_NE(std::string(failure.what()).find("body 'rock' has a non-finite state (NaN/Inf)"),
+              std::string::npos);
+  }
+}
+
+TEST(Recorder, SensorOnAMissingModelPartFailsTheRunCleanly) {
+  const Scenario s = test::load_text(R"(
+name: nopart
+duration_s: 0.1
+entities:
+  - name: room
+    model: conference_room
+sensors:
+  - name: lidar
+    type: flash_lidar
+    mount: {entity: room/turret}
+)");
+  const std::string dir = test::make_temp_dir("nopart");
+  RunOptions options;
+  options.run_dir = dir;
+  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  EXPECT_EQ(summary.outcome, "error");
+  EXPECT_NE(summary.message.find("mount entity 'room/turret' is not a body"), std::string::npos)
+      << summary.message;
+  EXPECT_TRUE(fs::exists(dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(dir + "/truth.csv"));
 }
 
 TEST(Recorder, BoundsFailureKeepsEverythingWrittenSoFar) {

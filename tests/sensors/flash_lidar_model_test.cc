@@ -132,6 +132,32 @@ TEST(FlashLidarModel, RangeWalkReadsWeakReturnsLongAndSaturatedOnesWalkFree) {
   EXPECT_NEAR(pipe.frame.range_m[100], 1.0, 1e-6);
 }
 
+// Seed 002 Fig. 1-2: at the same 26 ft, a dark target (leather binder) reads longer than bright
+// aluminium because its weak pulse crosses the leading-edge threshold later. The walk follows
+// (c/2) t_rise (V_th / A) exactly; with the default 2 ns rise time it is at most 0.30 m (1 ft) at
+// threshold, so the seed's ~6.8 ft gap needs t_rise ~ 12 ns near threshold.
+TEST(FlashLidarModel, DarkTargetsReadLongAsInSeed002Figure2) {
+  FlashLidarParams p = quiet_params();
+  p.noise.range_walk_enabled = true;
+  p.noise.rise_time_s = 12e-9;
+  p.laser.gain = 0.132;  // puts the binder just above threshold at 26 ft
+  Pipeline pipe(p);
+  RandomStream rng(1, "noise");
+  const float range = static_cast<float>(26 * 0.3048);
+  const LidarMaterial aluminium{0.8, false}, leather{0.05, false};
+  pipe.run(flat_render(128, 128, range), {aluminium}, rng);
+  const double bright = pipe.frame.range_m[0];
+  const double a_bright = pipe.amplitude[0];
+  pipe.run(flat_render(128, 128, range), {leather}, rng);
+  const double dark = pipe.frame.range_m[0];
+  const double a_dark = pipe.amplitude[0];
+  ASSERT_GT(a_dark, p.laser.detection_threshold_counts);
+  const double walk_gap =
+      lidar_range_walk_m(12e-9, 20, a_dark) - lidar_range_walk_m(12e-9, 20, a_bright);
+  EXPECT_NEAR(dark - bright, walk_gap, 1e-5);
+  EXPECT_GT((dark - bright) / 0.3048, 5.0);  // several feet long, as the binder in Fig. 2
+}
+
 TEST(FlashLidarModel, SaturationClipsAt12BitsAndIsFlagged) {
   FlashLidarParams p = quiet_params();
   Pipeline pipe(p);
