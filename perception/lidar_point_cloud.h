@@ -24,6 +24,11 @@ Eigen::Vector3d lidar_pixel_direction(int row, int col, int width, int height, d
 /// distorted normalised coordinates undistorted first.
 Eigen::Vector3d lidar_pixel_ray(int row, int col, const FlashLidarFrame& frame);
 
+/// Unit ray through the image point (u, v) in pixels (u = column + 0.5 at a pixel centre), for
+/// intrinsics K (row-major) and radial distortion {k1, k2}.
+Eigen::Vector3d lidar_pixel_ray_at(double u, double v, const std::array<double, 9>& K,
+                                   const std::array<double, 2>& distortion);
+
 /// Points (metres, optical frame) of every pixel flagged kLidarValid and not kLidarDead.
 /// Radial range r along the pixel direction d gives p = r * d. kPinhole uses lidar_pixel_ray
 /// (the frame's K and distortion); kEquiangular uses seed 002 Eq. 4-7 written for radial range.

@@ -61,3 +61,6 @@ vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_tes
 vtr_test(lens_distortion_test perception/lens_distortion_test.cc LIBS vtr_perception)
 add_dependencies(flash_lidar_sensor_test vtr)
 vtr_test(peregrine_codec_test sensors/peregrine_codec_test.cc LIBS vtr_sensors)
+vtr_test(circle_fit_test perception/circle_fit_test.cc LIBS vtr_perception)
+vtr_test(drogue_centre_test perception/drogue_centre_test.cc LIBS vtr_perception)
+vtr_test(drogue_centre_render_test sensors/drogue_centre_render_test.cc LIBS vtr_sensors LABELS render)

@@ -1,0 +1,47 @@
+// Drogue-centre estimation from one flash-LiDAR frame: the non-tracking pipeline of seed 000
+// Sec. 3.4 (range-dependent intensity threshold, (x, y, 1/range) list, mean range, >= 10 pixels,
+// Newton-based Taubin fit weighted by 1/range), with optional RANSAC at the 2-D centre stage and
+// at the range stage (Sec. 2.4).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "perception/circle_fit.h"
+#include "sensors/frames.h"
+
+namespace vtr {
+
+/// Settings of the estimator.
+struct DrogueCentreParams {
+  /// Minimum intensity at range r: max(intensity_floor_counts, intensity_at_1m_counts / r^2),
+  /// counts (Sec. 3.4 line 7: "range associated minimum intensity threshold").
+  double intensity_floor_counts = 200.0;
+  double intensity_at_1m_counts = 0.0;  ///< counts * m^2; 0 = a constant threshold
+  int min_pixels = 10;                  ///< fewer pixels: skip the frame (Sec. 3.4 line 13)
+  CircleFitMethod method = CircleFitMethod::kTaubinNewton;  ///< Sec. 3.4 line 15
+  bool ransac_centre = false;                               ///< RANSAC on the 2-D circle (Sec. 2.4)
+  double ransac_centre_tolerance_px = 1.0;  ///< inlier distance to the circle, pixels
+  bool ransac_range = false;                ///< RANSAC on the ranges before averaging (Sec. 2.4)
+  double ransac_range_tolerance_m = 0.3;    ///< inlier distance to the consensus range, metres
+  int ransac_iterations = 100;              ///< hypotheses per stage
+  std::uint32_t ransac_seed = 1;            ///< fixed seed: the same frame gives the same estimate
+};
+
+/// The estimate of one frame.
+struct DrogueCentreEstimate {
+  bool valid = false;     ///< false: fewer than min_pixels passed, or the fit failed
+  int pixels_passed = 0;  ///< pixels above the threshold
+  int inliers = 0;        ///< pixels used by the final fit
+  Eigen::Vector2d centre_px =
+      Eigen::Vector2d::Zero();  ///< (u, v) pixels: column, row (+0.5 centres)
+  double radius_px = 0.0;       ///< fitted radius, pixels
+  double mean_range_m = 0.0;    ///< mean range of the kept pixels, metres (Sec. 3.4 line 14)
+  Eigen::Vector3d centre_S_m = Eigen::Vector3d::Zero();  ///< centre in the optical frame, metres
+};
+
+/// Runs the estimator on a frame (uses only frame.range_m, intensity_counts, flags, K, distortion).
+DrogueCentreEstimate estimate_drogue_centre(const FlashLidarFrame& frame,
+                                            const DrogueCentreParams& params);
+
+}  // namespace vtr
