@@ -37,6 +37,13 @@ std::string load_error(const std::string& yaml, const ScenarioOverrides& overrid
   return "";
 }
 
+RunSummary run_in_temp_dir(const Scenario& scenario, const std::string& tag, std::string* run_dir) {
+  RunOptions options;
+  options.run_dir = make_temp_dir(tag);
+  if (run_dir != nullptr) *run_dir = options.run_dir;
+  return run_scenario(scenario, extensions(), options);
+}
+
 std::string make_temp_dir(const std::string& tag) {
   namespace fs = std::filesystem;
   const fs::path dir =

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/extensions.h"
+#include "engine/runner.h"
 #include "engine/scenario.h"
 #include "engine/scenario_loader.h"
 
@@ -17,6 +18,9 @@ Scenario load_text(const std::string& yaml, const ScenarioOverrides& overrides =
 
 /// The message of the InputError that loading `yaml` throws, or "" if it loads.
 std::string load_error(const std::string& yaml, const ScenarioOverrides& overrides = {});
+
+/// Runs `scenario` into a fresh temp run directory named after `tag`; *run_dir receives its path.
+RunSummary run_in_temp_dir(const Scenario& scenario, const std::string& tag, std::string* run_dir);
 
 /// A fresh, empty directory under the system temp dir.
 std::string make_temp_dir(const std::string& tag);

@@ -47,10 +47,8 @@ entities:
     mass_kg: 1
 record: {truth_rate_hz: 100}
 )");
-  const std::string dir = test::make_temp_dir("layout");
-  RunOptions options;
-  options.run_dir = dir;
-  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(s, "layout", &dir);
   EXPECT_EQ(summary.outcome, "ok");
   std::istringstream csv(test::read_file(dir + "/truth.csv"));
   std::string header, row;
@@ -92,10 +90,8 @@ entities:
     velocity: {linear_mps: [0, 0, 1.0e308]}
 record: {truth_rate_hz: 1}
 )");
-  const std::string dir = test::make_temp_dir("overflow");
-  RunOptions options;
-  options.run_dir = dir;
-  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(s, "overflow", &dir);
   EXPECT_EQ(summary.outcome, "error");
   EXPECT_EQ(summary.steps, 1);
   EXPECT_NE(summary.message.find("body 'rock' was dropped by Bullet at t = 1 s"), std::string::npos)
@@ -126,10 +122,8 @@ sensors:
     type: flash_lidar
     mount: {entity: room/turret}
 )");
-  const std::string dir = test::make_temp_dir("nopart");
-  RunOptions options;
-  options.run_dir = dir;
-  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(s, "nopart", &dir);
   EXPECT_EQ(summary.outcome, "error");
   EXPECT_NE(summary.message.find("mount entity 'room/turret' is not a body"), std::string::npos)
       << summary.message;
@@ -151,10 +145,8 @@ entities:
     velocity: {linear_mps: [0, 0, 4]}
 record: {truth_rate_hz: 100}
 )");
-  const std::string dir = test::make_temp_dir("escape");
-  RunOptions options;
-  options.run_dir = dir;
-  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(s, "escape", &dir);
   EXPECT_EQ(summary.outcome, "error");
   EXPECT_EQ(exit_code_for(summary), 1);
   EXPECT_NE(summary.message.find("body 'rocket' left the world bounds"), std::string::npos)

@@ -59,11 +59,9 @@ TEST(FlashLidarSensor, PresetDefaultsAndOverridesResolve) {
 }
 
 TEST(FlashLidarSensor, RecordsFramesThatMatchThePlateGeometry) {
-  const std::string dir = test::make_temp_dir("lidar-plate");
-  RunOptions options;
-  options.run_dir = dir;
+  std::string dir;
   const RunSummary summary =
-      run_scenario(test::load_text(kPlateScenario), test::extensions(), options);
+      test::run_in_temp_dir(test::load_text(kPlateScenario), "lidar-plate", &dir);
   ASSERT_EQ(summary.outcome, "ok") << summary.message;
   EXPECT_EQ(summary.frames["lidar"], 3);  // t = 0, 0.1, 0.2 s at 10 Hz
   const std::string frames = dir + "/frames/lidar/";
