@@ -136,6 +136,15 @@ PoseSpec load_pose(const ConfigNode& node) {
   return pose;
 }
 
+void require_material(const ConfigNode& node, const std::string& key, const std::string& name,
+                      const Scenario& scenario) {
+  if (scenario.materials.count(name)) return;
+  std::vector<std::string> names;
+  for (const auto& [material, unused] : scenario.materials) names.push_back(material);
+  node.child(key).fail("unknown material '" + name + "'" + did_you_mean(name, names) +
+                       "; define it under 'materials'");
+}
+
 void check_identifier(const ConfigNode& item, const std::string& key, const std::string& name) {
   const bool ok = !name.empty() && name.find_first_not_of(
                                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -163,13 +172,7 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
   if (has_shape == has_model) item.fail("an entity needs exactly one of 'shape' or 'model'");
   entity.pose = load_pose(item.child_or_null("pose"));
   entity.material = item.get<std::string>("material", "default");
-  if (!scenario.materials.count(entity.material)) {
-    std::vector<std::string> names;
-    for (const auto& [name, unused] : scenario.materials) names.push_back(name);
-    item.child("material")
-        .fail("unknown material '" + entity.material + "'" + did_you_mean(entity.material, names) +
-              "; define it under 'materials'");
-  }
+  require_material(item, "material", entity.material, scenario);
   if (has_model) {
     entity.model = item.require<std::string>("model");
     const ModelType* type = extensions.models.find(entity.model);

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "engine/collision_shape.h"
-#include "engine/did_you_mean.h"
+#include "engine/entity_loader.h"
 #include "engine/mesh_primitives.h"
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
@@ -11,15 +11,6 @@
 
 namespace vtr {
 namespace {
-
-void require_material(const ConfigNode& params, const std::string& key, const std::string& name,
-                      const Scenario& scenario) {
-  if (scenario.materials.count(name)) return;
-  std::vector<std::string> names;
-  for (const auto& [material, unused] : scenario.materials) names.push_back(material);
-  params.child(key).fail("unknown material '" + name + "'" + did_you_mean(name, names) +
-                         "; define it under 'materials'");
-}
 
 YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   ConferenceRoomParams p;

@@ -1,5 +1,5 @@
 name: flash_lidar_demo
-description: "A 128x128 flash LiDAR (30 deg) watches a retro-reflective 27 in ring wander 10 m away in the seed 000 room."
+description: "A 128x128 flash LiDAR (30 deg) watches the seed 000 mock drogue (27 in retro rings) wander 10 m away in the conference room."
 seed: 5
 duration_s: 2.0
 physics: {dt_s: 0.002}
@@ -16,14 +16,10 @@ entities:
   - name: rig
     shape: {box: {size_m: [0.3, 0.3, 1.0]}}
     pose: {xyz_m: [-8, 0, 0.5]}
-  - name: ring
-    shape: {annulus: {inner_radius_m: 0.3, outer_radius_m: 0.3429, thickness_m: 0.03}}
-    pose: {xyz_m: [2, 0, 1.2], rpy_deg: [0, 90, 0]}   # ring axis along the line of sight
-    material: tape
-    motion:
-      sinusoids:
-        - {axis: y, amplitude_m: 0.5, frequency_hz: 0.5}
-        - {axis: z, amplitude_m: 0.2, frequency_hz: 0.25}
+  - name: drogue
+    model: mock_drogue            # axis along +x: the rings face the sensor
+    pose: {xyz_m: [2, 0, 1.2]}
+    params: {tape_material: tape, rod_material: wall, motion_amplitude_m: 0.3, motion_rate_hz: 0.5}
 sensors:
   - name: lidar
     type: flash_lidar
