@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -81,6 +82,30 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
   std::string ok;
   EXPECT_EQ(test::run_shell(kVtr + " validate falling_bodies", &ok), 0);
   EXPECT_NE(ok.find("ok (7 entities"), std::string::npos) << ok;
+}
+
+TEST(Cli, SigintEndsTheRunAsInterruptedWithCompleteFiles) {
+  const std::string dir = test::make_temp_dir("cli-int") + "/run";
+  // 10^5 s of simulated time (5e7 steps) takes far longer than the 1 s before SIGINT arrives.
+  const int status = test::run_shell("timeout --preserve-status -s INT 1 " + kVtr +
+                                     " run conference_room --set duration_s=100000 --out " + dir +
+                                     " >/dev/null 2>&1");
+  EXPECT_EQ(status, 130);
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/summary.json"));
+  EXPECT_EQ(summary["outcome"], "interrupted");
+  EXPECT_LT(summary["steps"].get<std::int64_t>(), 50000000);
+  EXPECT_FALSE(fs::exists(dir + "/truth.csv.partial"));
+  // truth.csv holds whole rows up to the stop: every row has the header's column count.
+  std::ifstream csv(dir + "/truth.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    ASSERT_EQ(std::count(row.begin(), row.end(), ','), columns);
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
 }
 
 TEST(Cli, RuntimeFailureExitsOneAndKeepsTheRecord) {
