@@ -64,14 +64,6 @@ nlohmann::json world_metrics(const World& world) {
           {"final_max_speed_mps", max_speed}};
 }
 
-}  // namespace
-
-int exit_code_for(const RunSummary& summary) {
-  if (summary.outcome == "ok") return 0;
-  if (summary.outcome == "interrupted") return 130;
-  return 1;
-}
-
 // The run's sensors and the renderer they share (created only when a sensor asks for it).
 class SensorSet {
  public:
@@ -116,6 +108,14 @@ class SensorSet {
   std::unique_ptr<WorldRenderScene> scene_;
   std::vector<std::unique_ptr<SimSensor>> sensors_;
 };
+
+}  // namespace
+
+int exit_code_for(const RunSummary& summary) {
+  if (summary.outcome == "ok") return 0;
+  if (summary.outcome == "interrupted") return 130;
+  return 1;
+}
 
 RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
                         const RunOptions& options) {

@@ -158,7 +158,6 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
   std::vector<PipelineSpec> pipelines;
   RecordSpec record;
-  std::string source_file;  ///< where it was loaded from (for messages)
 
   /// Number of physics steps of the whole run.
   std::int64_t step_count() const;

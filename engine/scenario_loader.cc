@@ -141,7 +141,6 @@ Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocum
   if (top.is_null()) top.fail("the scenario is empty");
   top.expect_map();
   Scenario s;
-  s.source_file = document->file;
   s.name = top.get<std::string>("name", std::filesystem::path(document->file).stem().string());
   check_identifier(top, "name", s.name);
   s.description = top.get<std::string>("description", "");
