@@ -249,6 +249,51 @@ CircleFit levenberg_marquardt(const Centred& c) {
   return f;
 }
 
+// Karimaki (1991), "Effective circle fitting for particle trajectories", NIM A305: the circle
+// (rho, phi, d) about a reference point o, where d is the signed distance of closest approach to o,
+// from the closed-form minimum of sum w (kappa r^2 - x sin(phi) + y cos(phi) + delta)^2 with
+// x, y, r^2 relative to o. The approximation behind the closed form holds only when o lies close
+// to the circle, so the fit is biased when o is far from it (seed 000 Fig. 8: "lacking the
+// correction technique"). The reference point is the coordinate origin, as in CERN's CLEFIT with
+// XREF = YREF = 0: for pixel coordinates, the image corner.
+CircleFit karimaki_about(const std::vector<WeightedPoint>& points, const Eigen::Vector2d& o) {
+  double W = 0, mx = 0, my = 0, mxx = 0, mxy = 0, myy = 0, mxr = 0, myr = 0, mr = 0, mrr = 0;
+  for (const auto& p : points) {
+    const double x = p.x - o.x(), y = p.y - o.y(), r2 = x * x + y * y;
+    W += p.w;
+    mx += p.w * x;
+    my += p.w * y;
+    mxx += p.w * x * x;
+    mxy += p.w * x * y;
+    myy += p.w * y * y;
+    mxr += p.w * x * r2;
+    myr += p.w * y * r2;
+    mr += p.w * r2;
+    mrr += p.w * r2 * r2;
+  }
+  mx /= W, my /= W, mxx /= W, mxy /= W, myy /= W, mxr /= W, myr /= W, mr /= W, mrr /= W;
+  const double cxx = mxx - mx * mx, cxy = mxy - mx * my, cyy = myy - my * my;
+  const double cxr = mxr - mx * mr, cyr = myr - my * mr, crr = mrr - mr * mr;
+  CircleFit f;
+  if (!(crr > 0)) return f;
+  const double q1 = crr * cxy - cxr * cyr;
+  const double q2 = crr * (cxx - cyy) - cxr * cxr + cyr * cyr;
+  const double phi = 0.5 * std::atan2(2 * q1, q2);
+  const double s = std::sin(phi), co = std::cos(phi);
+  const double kappa = (s * cxr - co * cyr) / crr;
+  const double delta = -kappa * mr + s * mx - co * my;
+  const double root = 1 - 4 * delta * kappa;
+  if (!(root > 0) || kappa == 0.0) return f;
+  const double rho = 2 * kappa / std::sqrt(root);
+  const double d = 2 * delta / (1 + std::sqrt(root));
+  // The circle is rho/2 r^2 - (1 + rho d)(x sin(phi) - y cos(phi)) + rho d^2/2 + d = 0.
+  const double lever = 1 / rho + d;
+  f.centre = o + Eigen::Vector2d(lever * s, -lever * co);
+  f.radius = 1 / std::abs(rho);
+  f.ok = f.centre.allFinite() && std::isfinite(f.radius);
+  return f;
+}
+
 }  // namespace
 
 std::vector<CircleFitMethod> all_circle_fit_methods() {
@@ -258,7 +303,8 @@ std::vector<CircleFitMethod> all_circle_fit_methods() {
           CircleFitMethod::kTaubinNewton,
           CircleFitMethod::kTaubinSvd,
           CircleFitMethod::kHyperSvd,
-          CircleFitMethod::kLevenbergMarquardt};
+          CircleFitMethod::kLevenbergMarquardt,
+          CircleFitMethod::kKarimaki};
 }
 
 std::string circle_fit_method_name(CircleFitMethod method) {
@@ -277,6 +323,8 @@ std::string circle_fit_method_name(CircleFitMethod method) {
       return "hyper_svd";
     case CircleFitMethod::kLevenbergMarquardt:
       return "levenberg_marquardt";
+    case CircleFitMethod::kKarimaki:
+      return "karimaki";
   }
   return "?";
 }
@@ -306,6 +354,8 @@ CircleFit fit_circle(const std::vector<WeightedPoint>& points, CircleFitMethod m
       return hyper_svd(c);
     case CircleFitMethod::kLevenbergMarquardt:
       return levenberg_marquardt(c);
+    case CircleFitMethod::kKarimaki:
+      return karimaki_about(points, Eigen::Vector2d::Zero());
   }
   return {};
 }

@@ -25,6 +25,7 @@ enum class CircleFitMethod {
   kTaubinSvd,           ///< Taubin's fit via SVD (the cross-hair of seed 000 Fig. 7)
   kHyperSvd,            ///< Al-Sharadqah & Chernov's "hyper" fit (no essential bias)
   kLevenbergMarquardt,  ///< geometric: minimises sum w (|p - c| - r)^2, started from Kasa
+  kKarimaki,  ///< Karimaki's non-iterative fit about the coordinate origin, without correction
 };
 
 /// All methods, in the order above.

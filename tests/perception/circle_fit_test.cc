@@ -1,7 +1,11 @@
 // Circle fits on synthetic arcs against the known circle and a brute-force geometric reference.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
 
 #include "perception/circle_fit.h"
@@ -141,6 +145,139 @@ TEST(CircleFit, TooFewOrCollinearPointsAreNotACircle) {
     EXPECT_TRUE(!f.ok || f.radius > 1e6)
         << circle_fit_method_name(m) << " r=" << f.radius << " c=" << f.centre.transpose();
   }
+}
+
+// Karimaki's objective sum w (kappa r^2 - x sin(phi) + y cos(phi) + delta)^2 about the origin,
+// minimised by brute force: for each phi on a fine grid (refined around the best) kappa and delta
+// are a 2-parameter linear least-squares problem.
+Eigen::Vector2d brute_force_karimaki_centre(const std::vector<WeightedPoint>& pts) {
+  auto solve = [&](double phi, double* cost) {
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    for (const auto& p : pts) {
+      const Eigen::Vector2d row(p.x * p.x + p.y * p.y, 1.0);
+      const double target = p.x * std::sin(phi) - p.y * std::cos(phi);
+      A += p.w * row * row.transpose();
+      b += p.w * row * target;
+    }
+    const Eigen::Vector2d kd = A.ldlt().solve(b);
+    double c = 0;
+    for (const auto& p : pts) {
+      const double e =
+          kd[0] * (p.x * p.x + p.y * p.y) - p.x * std::sin(phi) + p.y * std::cos(phi) + kd[1];
+      c += p.w * e * e;
+    }
+    *cost = c;
+    return kd;
+  };
+  double best_phi = 0, best_cost = 1e300, step = 2 * M_PI / 3600;
+  for (int i = 0; i < 3600; ++i) {
+    double c;
+    solve(i * step, &c);
+    if (c < best_cost) best_cost = c, best_phi = i * step;
+  }
+  for (int level = 0; level < 8; ++level, step /= 10) {
+    const double centre = best_phi;
+    for (int i = -10; i <= 10; ++i) {
+      double c;
+      solve(centre + i * step / 10, &c);
+      if (c < best_cost) best_cost = c, best_phi = centre + i * step / 10;
+    }
+  }
+  double c;
+  const Eigen::Vector2d kd = solve(best_phi, &c);
+  // kappa r^2 - x s + y c + delta = 0  =>  centre (s, -c) / (2 kappa).
+  return Eigen::Vector2d(std::sin(best_phi), -std::cos(best_phi)) / (2 * kd[0]);
+}
+
+TEST(CircleFit, KarimakiMatchesBruteForceMinimumOfItsObjective) {
+  auto pts = arc(M_PI * 1.2, 90, 0.6, 5);
+  for (std::size_t i = 0; i < pts.size(); ++i) pts[i].w = 0.5 + (i % 3) * 0.5;
+  const CircleFit k = fit_circle(pts, CircleFitMethod::kKarimaki);
+  ASSERT_TRUE(k.ok);
+  EXPECT_LT((k.centre - brute_force_karimaki_centre(pts)).norm(), 1e-5);
+}
+
+TEST(CircleFit, PixelOutagesDoNotMoveTheCentre) {
+  // 30 % of the points of a noisy full circle and of a half circle lost at random (dead pixels).
+  for (double span : {2 * M_PI, M_PI}) {
+    const auto all = arc(span, 300, 0.3, 21);
+    std::mt19937 gen(4);
+    std::bernoulli_distribution lost(0.3);
+    std::vector<WeightedPoint> kept;
+    for (const auto& p : all)
+      if (!lost(gen)) kept.push_back(p);
+    for (const CircleFitMethod m : all_circle_fit_methods()) {
+      if (m == CircleFitMethod::kKasa && span < 2 * M_PI) continue;  // biased on arcs, see above
+      const CircleFit f = fit_circle(kept, m);
+      ASSERT_TRUE(f.ok);
+      EXPECT_LT((f.centre - kCentre).norm(), span < 2 * M_PI ? 0.3 : 0.12)
+          << circle_fit_method_name(m) << " span " << span;
+    }
+  }
+}
+
+// Pixel centres (u + 0.5, v + 0.5) of a 128 x 128 image inside the band r_in < |p - c| <= r_out,
+// with rows above `rail_v` hidden (the balcony railing of seed 000 Fig. 7).
+void add_band(std::vector<WeightedPoint>& pts, const Eigen::Vector2d& c, double r_out, double r_in,
+              double rail_v) {
+  for (int v = 0; v < 128; ++v) {
+    for (int u = 0; u < 128; ++u) {
+      const double x = u + 0.5, y = v + 0.5, r = std::hypot(x - c.x(), y - c.y());
+      if (y >= rail_v && r <= r_out && r > r_in) pts.push_back({x, y, 1.0});
+    }
+  }
+}
+
+TEST(CircleFit, Fig7Fig8InnerRingUpsetsLevenbergMarquardtAndKarimakiNotTaubin) {
+  // Seed 000 Fig. 7-8: a camera closing on a drogue; the canopy ring appears first as an arc cut
+  // by the railing, then whole, and grows. Fig. 7 (outer ring only): all fits agree. Fig. 8 (the
+  // centre-body ring too): Levenberg-Marquardt and Karimaki without correction are upset, Taubin
+  // is not. Geometry: canopy ring radius R (13 -> 28 px) with a 0.11 R wide tape band; the centre
+  // body a 0.25 R ring, 0.21 R wide (a brighter, thicker structure). Truth is known exactly.
+  const Eigen::Vector2d c(64.3, 61.8);
+  struct Worst {
+    double outer_only = 0, both = 0, both_occluded = 0;
+  };
+  std::map<CircleFitMethod, Worst> worst;
+  for (int frame = 0; frame < 100; ++frame) {
+    const double R = 13.0 + 15.0 * frame / 99.0;
+    // The railing hides up to 30 % of the canopy ring's height in the first 30 frames only.
+    const bool occluded = frame < 30;
+    const double rail_v = occluded ? c.y() - R + 0.6 * R * (1.0 - frame / 30.0) : 0.0;
+    std::vector<WeightedPoint> outer, both;
+    add_band(outer, c, R, 0.89 * R, rail_v);
+    both = outer;
+    add_band(both, c, 0.25 * R, 0.04 * R, 0.0);
+    for (const CircleFitMethod m : all_circle_fit_methods()) {
+      const CircleFit fo = fit_circle(outer, m), fb = fit_circle(both, m);
+      ASSERT_TRUE(fo.ok && fb.ok) << circle_fit_method_name(m) << " frame " << frame;
+      worst[m].outer_only = std::max(worst[m].outer_only, (fo.centre - c).norm());
+      double& both_worst = occluded ? worst[m].both_occluded : worst[m].both;
+      both_worst = std::max(both_worst, (fb.centre - c).norm());
+    }
+  }
+  for (const CircleFitMethod m : all_circle_fit_methods()) {
+    std::printf(
+        "%-20s worst centre error, px: outer only %.2f, both rings %.2f, both rings with "
+        "the railing %.2f\n",
+        circle_fit_method_name(m).c_str(), worst[m].outer_only, worst[m].both,
+        worst[m].both_occluded);
+  }
+  for (const CircleFitMethod m : all_circle_fit_methods()) {
+    if (m == CircleFitMethod::kKasa) continue;  // Kasa's arc bias: up to ~1 px on the short arcs
+    EXPECT_LT(worst[m].outer_only, 0.35) << "Fig. 7: " << circle_fit_method_name(m);
+  }
+  for (const CircleFitMethod m : {CircleFitMethod::kTaubinNewton, CircleFitMethod::kTaubinSvd})
+    EXPECT_LT(worst[m].both, 0.5) << "Fig. 8, Taubin holds: " << circle_fit_method_name(m);
+  const double taubin = worst[CircleFitMethod::kTaubinNewton].both;
+  for (const CircleFitMethod m : {CircleFitMethod::kLevenbergMarquardt, CircleFitMethod::kKarimaki})
+    EXPECT_GT(worst[m].both, std::max(0.5, 4 * taubin))
+        << "Fig. 8, upset: " << circle_fit_method_name(m);
+  // Not in the paper: while the railing cuts the canopy arc but not the centre-body ring, the
+  // asymmetric data pull every fit (Taubin by ~2.8 px here); the upset ones stay the worst.
+  for (const CircleFitMethod m : {CircleFitMethod::kLevenbergMarquardt, CircleFitMethod::kKarimaki})
+    EXPECT_GT(worst[m].both_occluded, worst[CircleFitMethod::kTaubinNewton].both_occluded);
 }
 
 }  // namespace
