@@ -65,6 +65,10 @@ std::size_t World::add_body(BodySpec spec) {
   info.m_friction = spec.material.friction;
   info.m_restitution = spec.material.restitution;
   body.body = std::make_unique<btRigidBody>(info);
+  if (!spec.contact_response) {
+    body.body->setCollisionFlags(body.body->getCollisionFlags() |
+                                 btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  }
   if (spec.kind == BodyKind::kKinematic) {
     body.body->setCollisionFlags(body.body->getCollisionFlags() |
                                  btCollisionObject::CF_KINEMATIC_OBJECT);

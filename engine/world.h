@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <any>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -46,6 +47,7 @@ struct BodySpec {
   std::string material_name = "default";            ///< kept for the sensors
   std::optional<KinematicTrajectory> trajectory;    ///< required for kinematic bodies
   std::shared_ptr<const TriangleMesh> visual_mesh;  ///< what sensors see (body frame); may be null
+  bool contact_response = true;  ///< false: other bodies pass through it (it is still seen)
 };
 
 /// Pose and twist of a body, world frame.
@@ -113,6 +115,21 @@ class World {
   /// The Bullet world itself.
   btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
 
+  /// Publishes a model's run-time interface (its command and feedback port) under a name, for
+  /// pipelines to find. Replaces any port of that name.
+  template <class T>
+  void set_port(const std::string& name, std::shared_ptr<T> port) {
+    ports_[name] = std::move(port);
+  }
+  /// The port published under this name with type T, or nullptr.
+  template <class T>
+  std::shared_ptr<T> port(const std::string& name) const {
+    const auto it = ports_.find(name);
+    if (it == ports_.end()) return nullptr;
+    const auto* p = std::any_cast<std::shared_ptr<T>>(&it->second);
+    return p != nullptr ? *p : nullptr;
+  }
+
  private:
   struct Body {
     std::string name;
@@ -139,6 +156,7 @@ class World {
   std::vector<Body> bodies_;
   std::unordered_map<std::string, std::size_t> index_;
   std::vector<SubstepCallback> callbacks_;
+  std::unordered_map<std::string, std::any> ports_;
   std::int64_t steps_ = 0;
 };
 

@@ -1,12 +1,14 @@
 #include "models/builtin_models.h"
 
 #include "models/conference_room.h"
+#include "models/ground_robot.h"
 #include "models/mock_drogue.h"
 
 namespace vtr {
 
 void register_builtin_models(Extensions& extensions) {
   extensions.models.add(conference_room_model_type());
+  extensions.models.add(ground_robot_model_type());
   extensions.models.add(mock_drogue_model_type());
 }
 

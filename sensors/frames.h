@@ -54,4 +54,29 @@ struct FlashLidarFrame {
   }
 };
 
+/// What the ground robot's motion controller (seed 000 Sec. 3.2, the Arduino) is asked to do.
+/// Each axis runs its own velocity- and acceleration-limited triangular profile to the target.
+struct GroundRobotCommand {
+  double base_speed_mps = 0.0;       ///< forward speed of the base, m/s (+ forward)
+  double base_yaw_rate_radps = 0.0;  ///< turn rate of the base, rad/s (+ counter-clockwise)
+  double turret_angle_rad = 0.0;     ///< turret pan target relative to the base, rad (+ left)
+  double lift_height_m = 0.0;        ///< scissor-lift extension target, metres (0 = lowest)
+};
+
+/// The ground robot's encoders and limit switches (seed 000 Sec. 3.2), as the flight code sees
+/// them.
+struct GroundRobotFeedback {
+  double stamp_s = 0.0;             ///< time of the reading, seconds
+  double turret_angle_rad = 0.0;    ///< pan encoder, rad (+ left)
+  double lift_height_m = 0.0;       ///< lift encoder, metres
+  double odometry_x_m = 0.0;        ///< dead-reckoned base position in its start frame, metres
+  double odometry_y_m = 0.0;        ///< (x forward at start, y left), metres
+  double odometry_yaw_rad = 0.0;    ///< dead-reckoned heading, rad
+  double base_speed_mps = 0.0;      ///< wheel-encoder forward speed, m/s
+  bool turret_limit_left = false;   ///< pan limit switch at +limit is pressed
+  bool turret_limit_right = false;  ///< pan limit switch at -limit is pressed
+  bool lift_limit_low = false;      ///< lift limit switch at 0 is pressed
+  bool lift_limit_high = false;     ///< lift limit switch at full travel is pressed
+};
+
 }  // namespace vtr
