@@ -40,6 +40,7 @@ add_subdirectory(perception)   # flight code
 add_subdirectory(controllers)  # flight code
 add_subdirectory(engine)
 add_subdirectory(models)
+add_subdirectory(pipelines)    # frames -> flight code -> commands, judged
 add_subdirectory(apps)
 
 if(VTR_BUILD_TESTS)

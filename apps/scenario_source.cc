@@ -5,6 +5,7 @@
 #include "engine/did_you_mean.h"
 #include "engine/shipped_scenarios.h"
 #include "models/builtin_models.h"
+#include "pipelines/drogue_ground_test.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr {
@@ -13,6 +14,7 @@ Extensions builtin_extensions() {
   Extensions extensions;
   register_builtin_models(extensions);
   register_builtin_sensors(extensions);
+  register_drogue_ground_test(extensions);
   return extensions;
 }
 

@@ -1,6 +1,6 @@
 file(GLOB VTR_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 list(SORT VTR_SCENARIO_FILES)
-set(VTR_DEFAULT_SCENARIO "falling_bodies" CACHE STRING "Scenario that `vtr run` runs without arguments")
+set(VTR_DEFAULT_SCENARIO "ground_test_fov30" CACHE STRING "Scenario that `vtr run` runs without arguments")
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc)
 string(REPLACE ";" "|" scenario_file_arg "${VTR_SCENARIO_FILES}")
 add_custom_command(

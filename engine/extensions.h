@@ -12,6 +12,7 @@
 
 #include "engine/config_node.h"
 #include "engine/scenario.h"
+#include "engine/sim_pipeline.h"
 #include "engine/sim_sensor.h"
 
 namespace vtr {
@@ -40,6 +41,10 @@ struct ComponentType {
   std::function<std::unique_ptr<SimSensor>(const SensorSpec& spec, const World& world,
                                            SensorRuntime& runtime)>
       create_sensor;
+  /// Pipelines only: creates the run-time instance (the world and the sensors exist).
+  std::function<std::unique_ptr<SimPipeline>(const PipelineSpec& spec, World& world,
+                                             PipelineRuntime& runtime)>
+      create_pipeline;
 };
 
 /// Name -> type table with "did you mean" lookups.

@@ -93,6 +93,12 @@ class SensorSet {
     }
   }
 
+  SimSensor* find(const std::string& name) {
+    for (auto& sensor : sensors_)
+      if (sensor->name() == name) return sensor.get();
+    return nullptr;
+  }
+
   nlohmann::json finish() {
     nlohmann::json frames = nlohmann::json::object();
     for (auto& sensor : sensors_) {
@@ -107,6 +113,47 @@ class SensorSet {
   std::unique_ptr<RangeRenderer> renderer_;
   std::unique_ptr<WorldRenderScene> scene_;
   std::vector<std::unique_ptr<SimSensor>> sensors_;
+};
+
+// The run's pipelines, stepped after the sensors.
+class PipelineSet {
+ public:
+  PipelineSet(const Scenario& scenario, const Extensions& extensions, World& world,
+              const std::string& run_dir, SensorSet& sensors)
+      : runtime_{scenario, run_dir, [&sensors](const std::string& n) { return sensors.find(n); }} {
+    for (const PipelineSpec& spec : scenario.pipelines) {
+      pipelines_.push_back(
+          extensions.pipelines.find(spec.type)->create_pipeline(spec, world, runtime_));
+    }
+  }
+
+  void after_step(World& world) {
+    for (auto& pipeline : pipelines_) pipeline->after_step(world);
+  }
+
+  // True when there are pipelines and every one has finished its task.
+  bool all_finished() const {
+    if (pipelines_.empty()) return false;
+    for (const auto& pipeline : pipelines_)
+      if (!pipeline->finished()) return false;
+    return true;
+  }
+
+  // Finishes every pipeline and merges their metrics (each key once).
+  void finish(const World& world, nlohmann::json& metrics) {
+    for (auto& pipeline : pipelines_) {
+      const nlohmann::json own = pipeline->finish(world);
+      for (auto it = own.begin(); it != own.end(); ++it) {
+        const std::string merged =
+            metrics.contains(it.key()) ? pipeline->name() + "." + it.key() : it.key();
+        metrics[merged] = it.value();
+      }
+    }
+  }
+
+ private:
+  PipelineRuntime runtime_;
+  std::vector<std::unique_ptr<SimPipeline>> pipelines_;
 };
 
 }  // namespace
@@ -135,13 +182,23 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   const std::int64_t stride = scenario.truth_stride_steps();
   const std::int64_t progress_every = std::max<std::int64_t>(1, total / 100);
   std::unique_ptr<SensorSet> sensor_set;
+  std::unique_ptr<PipelineSet> pipeline_set;
   try {
     sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options.run_dir);
     SensorSet& sensors = *sensor_set;
+    pipeline_set =
+        std::make_unique<PipelineSet>(scenario, extensions, world, options.run_dir, sensors);
+    PipelineSet& pipelines = *pipeline_set;
     check_world_health(world, scenario.world);
     recorder.record_truth(world);
     sensors.capture_due(world);
+    pipelines.after_step(world);
     while (world.step_index() < total) {
+      if (pipelines.all_finished()) {
+        summary.message = "every pipeline finished at t = " + format_number(world.time_s()) + " s";
+        recorder.record_event(world.time_s(), "pipelines_finished", nlohmann::json::object());
+        break;
+      }
       if (options.stop != nullptr && options.stop->load()) {
         summary.outcome = "interrupted";
         summary.message = "stopped by a signal at t = " + format_number(world.time_s()) + " s";
@@ -151,6 +208,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
       check_world_health(world, scenario.world);
       if (world.step_index() % stride == 0) recorder.record_truth(world);
       sensors.capture_due(world);
+      pipelines.after_step(world);
       if (options.progress && world.step_index() % progress_every == 0) {
         options.progress(world.step_index(), total);
       }
@@ -163,6 +221,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   summary.steps = world.step_index();
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
+  if (pipeline_set) pipeline_set->finish(world, summary.metrics);
   if (sensor_set) summary.frames = sensor_set->finish();
   recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
   summary.wall_time_s =

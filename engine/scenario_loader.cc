@@ -101,6 +101,7 @@ RecordSpec load_record(const ConfigNode& node, const PhysicsSpec& physics) {
       steps_per_row >= 1.0 - 1e-9 && std::abs(steps_per_row - std::round(steps_per_row)) < 1e-6,
       "truth_rate_hz",
       "must divide the physics rate 1/dt_s = " + std::to_string(1.0 / physics.dt_s) + " Hz");
+  r.overlay = node.get<bool>("overlay", r.overlay);
   node.reject_unknown_keys();
   return r;
 }

@@ -180,7 +180,8 @@ std::string write_scenario_yaml(const Scenario& s) {
   emit_components(out, "sensors", s.sensors);
   emit_components(out, "pipelines", s.pipelines);
   out << YAML::Key << "record" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_rate_hz"
-      << YAML::Value << format_number(s.record.truth_rate_hz) << YAML::EndMap;
+      << YAML::Value << format_number(s.record.truth_rate_hz) << YAML::Key << "overlay"
+      << YAML::Value << s.record.overlay << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -10,6 +10,7 @@
 #include "engine/mesh_primitives.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
+#include "models/drogue_target.h"
 
 namespace vtr {
 namespace {
@@ -89,7 +90,7 @@ MotionSpec plane_movement(const MockDrogueParams& p) {
   return motion;
 }
 
-void add_part(World& world, const std::string& name, btCollisionShape* shape,
+std::size_t add_part(World& world, const std::string& name, btCollisionShape* shape,
               std::shared_ptr<const TriangleMesh> visual, const std::string& material,
               const EntitySpec& entity, const MotionSpec& motion, const Scenario& scenario) {
   BodySpec body;
@@ -100,7 +101,8 @@ void add_part(World& world, const std::string& name, btCollisionShape* shape,
   body.material_name = material;
   body.trajectory.emplace(motion, entity.pose);
   body.visual_mesh = std::move(visual);
-  world.add_body(std::move(body));
+  body.contact_response = false;  // cardboard on a stick: the robot passes through it
+  return world.add_body(std::move(body));
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
@@ -146,8 +148,10 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     rods->addChildShape(to_bt(X), make_collision_shape(rod, false, world).shape);
   }
   const MotionSpec motion = plane_movement(p);
-  add_part(world, entity.name + "/rings", world.own_shape(std::move(rings)), rings_mesh,
-           p.tape_material, entity, motion, scenario);
+  const std::size_t rings_body =
+      add_part(world, entity.name + "/rings", world.own_shape(std::move(rings)), rings_mesh,
+               p.tape_material, entity, motion, scenario);
+  world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{rings_body, r_out}));
   add_part(world, entity.name + "/rods", world.own_shape(std::move(rods)), rods_mesh,
            p.rod_material, entity, motion, scenario);
 }

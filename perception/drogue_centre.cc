@@ -77,9 +77,11 @@ DrogueCentreEstimate estimate_drogue_centre(const FlashLidarFrame& frame,
       const double range = frame.range_m[i];
       if (!(range > 0.0)) continue;
       const double threshold =
-          std::max(p.intensity_floor_counts, p.intensity_at_1m_counts / (range * range));
+          std::max(p.intensity_floor_counts,
+                   std::min(p.intensity_cap_counts, p.intensity_at_1m_counts / (range * range)));
       if (frame.intensity_counts[i] <= threshold) continue;
       kept.push_back({{col + 0.5, row + 0.5, 1.0 / range}, range});
+      estimate.passed_pixels.push_back(static_cast<int>(i));
     }
   }
   estimate.pixels_passed = static_cast<int>(kept.size());

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 #include "perception/circle_fit.h"
 #include "sensors/frames.h"
@@ -14,10 +15,11 @@ namespace vtr {
 
 /// Settings of the estimator.
 struct DrogueCentreParams {
-  /// Minimum intensity at range r: max(intensity_floor_counts, intensity_at_1m_counts / r^2),
+  /// Minimum intensity at range r: clamp(intensity_at_1m_counts / r^2, floor, cap),
   /// counts (Sec. 3.4 line 7: "range associated minimum intensity threshold").
   double intensity_floor_counts = 200.0;
   double intensity_at_1m_counts = 0.0;  ///< counts * m^2; 0 = a constant threshold
+  double intensity_cap_counts = 2048.0;  ///< the threshold never exceeds this, counts (saturation)
   int min_pixels = 10;                  ///< fewer pixels: skip the frame (Sec. 3.4 line 13)
   CircleFitMethod method = CircleFitMethod::kTaubinNewton;  ///< Sec. 3.4 line 15
   bool ransac_centre = false;                               ///< RANSAC on the 2-D circle (Sec. 2.4)
@@ -38,6 +40,7 @@ struct DrogueCentreEstimate {
   double radius_px = 0.0;       ///< fitted radius, pixels
   double mean_range_m = 0.0;    ///< mean range of the kept pixels, metres (Sec. 3.4 line 14)
   Eigen::Vector3d centre_S_m = Eigen::Vector3d::Zero();  ///< centre in the optical frame, metres
+  std::vector<int> passed_pixels;  ///< row-major indices of the pixels that passed line 7
 };
 
 /// Runs the estimator on a frame (uses only frame.range_m, intensity_counts, flags, K, distortion).

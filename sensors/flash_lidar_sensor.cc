@@ -95,6 +95,10 @@ void FlashLidarSensor::capture(const World& world) {
   ++frames_;
 }
 
+Eigen::Isometry3d FlashLidarSensor::pose_in_world(const World& world) const {
+  return optical_pose_in_world(world.state(body_).pose(), mount_);
+}
+
 void FlashLidarSensor::record(const FlashLidarFrame& f) {
   const std::string stem = frame_stem(f.sequence);
   const std::string base = frame_dir_ + "/" + stem;

@@ -28,6 +28,8 @@ class FlashLidarSensor final : public SimSensor {
 
   /// The last frame taken.
   const FlashLidarFrame& last_frame() const { return frame_; }
+  /// Pose of the optical frame in the world now (x right, y down, z forward), metres.
+  Eigen::Isometry3d pose_in_world(const World& world) const;
   /// Resolved parameters.
   const FlashLidarParams& params() const { return params_; }
 

@@ -15,14 +15,15 @@ void append_png(void* context, void* data, int size) {
                                              static_cast<std::size_t>(size));
 }
 
+}  // namespace
+
 std::string png_bytes(const std::vector<unsigned char>& rgb, int width, int height) {
   std::string out;
   stbi_write_png_to_func(append_png, &out, width, height, 3, rgb.data(), width * 3);
   return out;
 }
 
-// Jet-like colour ramp: 0 -> dark red, 0.5 -> green/yellow, 1 -> dark blue (near = red).
-void ramp(double s, unsigned char* rgb) {
+void range_colour(double s, unsigned char* rgb) {
   const double t = 1.0 - std::clamp(s, 0.0, 1.0);
   const auto channel = [](double x) {
     return static_cast<unsigned char>(std::lround(255.0 * std::clamp(1.5 - std::abs(x), 0.0, 1.0)));
@@ -31,8 +32,6 @@ void ramp(double s, unsigned char* rgb) {
   rgb[1] = channel(4.0 * t - 2.0);
   rgb[2] = channel(4.0 * t - 1.0);
 }
-
-}  // namespace
 
 std::string npy_float32_bytes(const std::vector<float>& values, int rows, int cols) {
   std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
@@ -87,7 +86,7 @@ std::vector<float> lidar_intensity_image(const FlashLidarFrame& f) {
 std::string lidar_range_png(const FlashLidarFrame& f, double max_range_m) {
   std::vector<unsigned char> rgb(f.size() * 3, 0);
   for (std::size_t i = 0; i < f.size(); ++i) {
-    if (f.is_valid(i)) ramp(f.range_m[i] / max_range_m, &rgb[3 * i]);
+    if (f.is_valid(i)) range_colour(f.range_m[i] / max_range_m, &rgb[3 * i]);
   }
   return png_bytes(rgb, f.width, f.height);
 }

@@ -11,6 +11,12 @@
 namespace vtr {
 
 /// NumPy .npy (format 1.0) bytes of a row-major float32 array of shape (rows, cols).
+/// PNG file bytes of an 8-bit RGB image (row-major, 3 bytes per pixel).
+std::string png_bytes(const std::vector<unsigned char>& rgb, int width, int height);
+
+/// Jet-like colour of a normalised range s in [0, 1] (near = red, far = blue) into rgb[0..2].
+void range_colour(double s, unsigned char* rgb);
+
 std::string npy_float32_bytes(const std::vector<float>& values, int rows, int cols);
 
 /// Parses .npy bytes written by npy_float32_bytes; returns false on anything else.

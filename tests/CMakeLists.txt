@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(vtr_test_support STATIC test_support.cc)
 target_include_directories(vtr_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models vtr_sensors GTest::gtest)
+target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models vtr_sensors vtr_pipelines GTest::gtest)
 target_compile_definitions(vtr_test_support PUBLIC
   VTR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -36,6 +36,7 @@ vtr_test(lidar_point_cloud_test perception/lidar_point_cloud_test.cc LIBS vtr_pe
 vtr_test(pid_test controllers/pid_test.cc LIBS vtr_controllers)
 vtr_test(determinism_test integration/determinism_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(cli_test integration/cli_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(ground_test_test integration/ground_test_test.cc LIBS vtr_test_support LABELS integration)
 add_dependencies(cli_test vtr)
 add_dependencies(determinism_test vtr)
 

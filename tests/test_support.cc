@@ -10,6 +10,7 @@
 
 #include "engine/input_error.h"
 #include "models/builtin_models.h"
+#include "pipelines/drogue_ground_test.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr::test {
@@ -19,6 +20,7 @@ const Extensions& extensions() {
     Extensions e;
     register_builtin_models(e);
     register_builtin_sensors(e);
+    register_drogue_ground_test(e);
     return e;
   }();
   return all;

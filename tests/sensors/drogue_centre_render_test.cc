@@ -71,5 +71,15 @@ TEST(DrogueCentreRendered, DefaultNoiseStaysWithinOnePixel) {
   }
 }
 
+TEST(DrogueCentreRendered, PartlyOutOfViewStillGivesTheCentre) {
+  // Sec. 2.4 point 2: at 10 m the 30 deg image is 5.36 m wide; a ring centred 2.6 m to the side
+  // has about half of its circle outside the image. The arc still gives the centre.
+  for (double dy : {2.6, -2.6}) {
+    const Result r = estimate_at(10.0, dy, 0.1, false, 1);
+    ASSERT_TRUE(r.valid) << dy;
+    EXPECT_LT(r.error_px, 1.5) << dy;
+  }
+}
+
 }  // namespace
 }  // namespace vtr

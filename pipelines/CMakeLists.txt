@@ -1,0 +1,4 @@
+# Simulation glue that runs the flight code in the loop: frames in, commands out, judged.
+vtr_library(vtr_pipelines catch_criteria.cc drogue_ground_test.cc drogue_overlay.cc)
+target_link_libraries(vtr_pipelines PUBLIC vtr_engine vtr_models vtr_sensors vtr_perception
+                                           vtr_controllers)

@@ -1,0 +1,358 @@
+#include "pipelines/drogue_ground_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "engine/atomic_file.h"
+#include "engine/input_error.h"
+#include "engine/number_format.h"
+#include "engine/scenario_loader.h"
+#include "engine/scenario_writer.h"
+#include "models/drogue_target.h"
+#include "models/ground_robot.h"
+#include "perception/lens_distortion.h"
+#include "pipelines/drogue_overlay.h"
+#include "sensors/flash_lidar_sensor.h"
+
+namespace vtr {
+namespace {
+
+constexpr double kInch = 0.0254;
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (CircleFitMethod m : all_circle_fit_methods()) names.push_back(circle_fit_method_name(m));
+  return names;
+}
+
+CircleFitMethod method_from_name(const std::string& name) {
+  for (CircleFitMethod m : all_circle_fit_methods())
+    if (circle_fit_method_name(m) == name) return m;
+  return CircleFitMethod::kTaubinNewton;
+}
+
+// Reads `key` (default `value`) from `node`, checks it is > 0 and stores it in `out`.
+void positive(const ConfigNode& node, const char* key, double& value, YAML::Node& out) {
+  value = node.get<double>(key, value);
+  node.check(value > 0.0, key, "must be > 0");
+  out[key] = number_node(value);
+}
+
+YAML::Node resolve_perception(const ConfigNode& n, DrogueCentreParams& p) {
+  n.expect_map();
+  YAML::Node out(YAML::NodeType::Map);
+  p.method = method_from_name(
+      n.has("method") ? parse_choice(n.child("method"), method_names()) : "taubin_newton");
+  out["method"] = circle_fit_method_name(p.method);
+  for (auto [key, value] : {std::pair{"intensity_floor_counts", &p.intensity_floor_counts},
+                            {"intensity_at_1m_counts", &p.intensity_at_1m_counts},
+                            {"intensity_cap_counts", &p.intensity_cap_counts}}) {
+    *value = n.get<double>(key, *value);
+    n.check(*value >= 0.0, key, "must be >= 0 counts");
+    out[key] = number_node(*value);
+  }
+  const auto min_pixels = n.get<std::int64_t>("min_pixels", p.min_pixels);
+  n.check(min_pixels >= 3 && min_pixels <= 1 << 24, "min_pixels",
+          "must be >= 3 (a circle needs three points)");
+  p.min_pixels = static_cast<int>(min_pixels);
+  out["min_pixels"] = p.min_pixels;
+  p.ransac_centre = n.get<bool>("ransac_centre", p.ransac_centre);
+  out["ransac_centre"] = p.ransac_centre;
+  positive(n, "ransac_centre_tolerance_px", p.ransac_centre_tolerance_px, out);
+  p.ransac_range = n.get<bool>("ransac_range", p.ransac_range);
+  out["ransac_range"] = p.ransac_range;
+  positive(n, "ransac_range_tolerance_m", p.ransac_range_tolerance_m, out);
+  const auto iterations = n.get<std::int64_t>("ransac_iterations", p.ransac_iterations);
+  n.check(iterations >= 1 && iterations <= 1000000, "ransac_iterations",
+          "must be in [1, 1000000]");
+  p.ransac_iterations = static_cast<int>(iterations);
+  out["ransac_iterations"] = p.ransac_iterations;
+  n.reject_unknown_keys();
+  return out;
+}
+
+YAML::Node resolve_guidance(const ConfigNode& n, GroundTestGuidanceParams& g) {
+  n.expect_map();
+  YAML::Node out(YAML::NodeType::Map);
+  const std::string mode =
+      n.has("mode") ? parse_choice(n.child("mode"), {"non_tracking", "tracking"}) : "non_tracking";
+  g.tracking = mode == "tracking";
+  out["mode"] = mode;
+  positive(n, "trail_distance_m", g.trail_distance_m, out);
+  positive(n, "precontact_distance_m", g.precontact_distance_m, out);
+  positive(n, "cruise_speed_mps", g.cruise_speed_mps, out);
+  positive(n, "braking_mps2", g.braking_mps2, out);
+  positive(n, "station_tolerance_m", g.station_tolerance_m, out);
+  g.settle_s = n.get<double>("settle_s", g.settle_s);
+  n.check(g.settle_s >= 0.0, "settle_s", "must be >= 0 seconds");
+  out["settle_s"] = number_node(g.settle_s);
+  positive(n, "closure_speed_mps", g.closure_speed_mps, out);
+  positive(n, "distance_threshold_m", g.distance_threshold_m, out);
+  positive(n, "hold_speed_mps", g.hold_speed_mps, out);
+  positive(n, "hold_ahead_m", g.hold_ahead_m, out);
+  positive(n, "smoothing_time_s", g.smoothing_time_s, out);
+  n.check(g.precontact_distance_m < g.trail_distance_m, "precontact_distance_m",
+          "must be less than trail_distance_m");
+  n.check(g.distance_threshold_m < g.precontact_distance_m, "distance_threshold_m",
+          "must be less than precontact_distance_m");
+  n.reject_unknown_keys();
+  return out;
+}
+
+// The entity `key` names, which must exist and be one of `models`.
+std::string require_entity(const ConfigNode& item, const char* key,
+                           const std::vector<std::string>& models, const Scenario& scenario) {
+  const std::string name = item.require<std::string>(key);
+  const EntitySpec* entity = scenario.find_entity(name);
+  if (entity == nullptr) item.child(key).fail("no entity named '" + name + "' (define it above)");
+  if (std::find(models.begin(), models.end(), entity->model) == models.end()) {
+    std::string list;
+    for (const auto& m : models) list += (list.empty() ? "" : " or ") + m;
+    item.child(key).fail("entity '" + name + "' must be a model: " + list);
+  }
+  return name;
+}
+
+YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
+  YAML::Node out(YAML::NodeType::Map);
+  const std::string sensor = item.require<std::string>("sensor");
+  const auto it = std::find_if(scenario.sensors.begin(), scenario.sensors.end(),
+                               [&](const SensorSpec& s) { return s.name == sensor; });
+  if (it == scenario.sensors.end() || it->type != "flash_lidar")
+    item.child("sensor").fail("no flash_lidar sensor named '" + sensor + "'");
+  out["sensor"] = sensor;
+  out["robot"] = require_entity(item, "robot", {"ground_robot"}, scenario);
+  const std::string drogue = require_entity(item, "drogue", {"mock_drogue", "ma3_drogue"}, scenario);
+  out["drogue"] = drogue;
+  DrogueGroundTestParams p;
+  out["perception"] = resolve_perception(item.child_or_null("perception"), p.perception);
+  out["guidance"] = resolve_guidance(item.child_or_null("guidance"), p.guidance);
+  const ConfigNode c = item.child_or_null("catch");
+  c.expect_map();
+  // Sec. 3.6: R_c is 4 in inside the canopy ring.
+  const double outer_radius =
+      0.5 * scenario.find_entity(drogue)->params["outer_diameter_m"].as<double>();
+  p.catch_criteria.capture_radius_m = outer_radius - 4 * kInch;
+  YAML::Node catch_out(YAML::NodeType::Map);
+  positive(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
+  positive(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
+  c.reject_unknown_keys();
+  out["catch"] = catch_out;
+  p.end_after_hold_s = item.get<double>("end_after_hold_s", p.end_after_hold_s);
+  item.check(p.end_after_hold_s >= 0.0, "end_after_hold_s", "must be >= 0 seconds");
+  out["end_after_hold_s"] = number_node(p.end_after_hold_s);
+  return out;
+}
+
+// Mean and 95th percentile of a sample (0 for an empty one).
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double p95_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1;
+  return v[std::min(k, v.size() - 1)];
+}
+
+nlohmann::json number_or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+class DrogueGroundTest final : public SimPipeline {
+ public:
+  DrogueGroundTest(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
+      : name_(spec.name),
+        p_(drogue_ground_test_from_yaml(spec.params)),
+        guidance_(p_.guidance),
+        judge_(p_.catch_criteria),
+        overlay_(runtime.scenario.record.overlay),
+        run_dir_(runtime.run_dir) {
+    lidar_ = dynamic_cast<FlashLidarSensor*>(runtime.find_sensor(p_.sensor));
+    robot_ = world.port<GroundRobotPort>(p_.robot);
+    drogue_ = world.port<DrogueTarget>(p_.drogue);
+    if (lidar_ == nullptr || !robot_ || !drogue_)
+      throw RunFailure("pipeline '" + name_ + "': sensor, robot or drogue port missing");
+    overlay_ = overlay_ && lidar_->params().record;
+    estimates_ = std::make_unique<StreamedFile>(run_dir_ + "/estimates.csv");
+    estimates_->stream()
+        << "t_s,frame,phase,perceiving,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,"
+           "x_S_m,y_S_m,z_S_m,true_u_px,true_v_px,true_x_S_m,true_y_S_m,true_z_S_m,"
+           "true_range_m,centre_error_px,centre_error_m,range_error_m,probe_along_m,"
+           "probe_radial_m,cmd_speed_mps,cmd_yaw_rate_radps,cmd_turret_rad,cmd_lift_m\n";
+  }
+
+  const std::string& name() const override { return name_; }
+
+  void after_step(World& world) override {
+    const double t = world.time_s();
+    const Eigen::Isometry3d X_WS = lidar_->pose_in_world(world);
+    const Eigen::Isometry3d X_WD = world.state(drogue_->body).pose();
+    judge_.update(t, X_WS.translation(), X_WD);
+    if (lidar_->frame_count() != frames_seen_) {
+      frames_seen_ = lidar_->frame_count();
+      on_frame(lidar_->last_frame(), X_WS, X_WD);
+    }
+    if (guidance_.phase() == ApproachPhase::kDone && !done_at_s_) done_at_s_ = t;
+    finished_ = done_at_s_ && t >= *done_at_s_ + p_.end_after_hold_s - 1e-9;
+  }
+
+  bool finished() const override { return finished_; }
+
+  nlohmann::json finish(const World&) override {
+    estimates_->commit();
+    nlohmann::json m;
+    m["outcome"] = judge_.outcome();
+    m["miss_distance_m"] = number_or_null(judge_.miss_distance_m());
+    m["time_to_capture_s"] = number_or_null(judge_.time_to_capture_s());
+    m["left_tube"] = judge_.left_tube();
+    m["capture_radius_m"] = p_.catch_criteria.capture_radius_m;
+    m["detection_rate"] =
+        perceived_ > 0 ? static_cast<double>(detections_) / static_cast<double>(perceived_) : 0.0;
+    m["center_error_px_mean"] = mean_of(centre_error_px_);
+    m["center_error_px_p95"] = p95_of(centre_error_px_);
+    m["center_error_m_mean"] = mean_of(centre_error_m_);
+    m["range_error_m_mean"] = mean_of(range_error_m_);
+    m["frames"] = perceived_;
+    m["final_phase"] = approach_phase_name(guidance_.phase());
+    return m;
+  }
+
+ private:
+  void on_frame(const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WS,
+                const Eigen::Isometry3d& X_WD) {
+    const bool perceiving = guidance_.perceiving();
+    DrogueCentreEstimate estimate;
+    if (perceiving) estimate = estimate_drogue_centre(frame, p_.perception);
+    DrogueObservation obs;
+    obs.stamp_s = frame.stamp_s;
+    obs.valid = estimate.valid;
+    obs.p_S_m = estimate.centre_S_m;
+    obs.range_m = estimate.mean_range_m;
+    const double dt = last_frame_s_ ? frame.stamp_s - *last_frame_s_ : lidar_period();
+    last_frame_s_ = frame.stamp_s;
+    const ApproachPhase phase = guidance_.phase();
+    robot_->command = guidance_.update(obs, robot_->feedback, std::max(dt, 1e-6));
+
+    // Truth: the canopy centre in the optical frame, projected with the frame's own model.
+    const Eigen::Vector3d p_S = X_WS.inverse() * X_WD.translation();
+    Eigen::Vector2d uv(NAN, NAN);
+    if (p_S.z() > 0) {
+      const Eigen::Vector2d xd =
+          distort(p_S.head<2>() / p_S.z(), {frame.distortion[0], frame.distortion[1]});
+      uv = Eigen::Vector2d(frame.K[0] * xd.x() + frame.K[2], frame.K[4] * xd.y() + frame.K[5]);
+    }
+    double err_px = NAN, err_m = NAN, err_range = NAN;
+    if (perceiving) {
+      ++perceived_;
+      if (estimate.valid) {
+        ++detections_;
+        err_px = (estimate.centre_px - uv).norm();
+        err_m = (estimate.centre_S_m - p_S).norm();
+        err_range = std::abs(estimate.mean_range_m - p_S.norm());
+        if (std::isfinite(err_px)) centre_error_px_.push_back(err_px);
+        centre_error_m_.push_back(err_m);
+        range_error_m_.push_back(err_range);
+      }
+    }
+    auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
+    const GroundRobotCommand& c = robot_->command;
+    std::ostream& out = estimates_->stream();
+    out << format_number(frame.stamp_s) << ',' << frame.sequence << ','
+        << approach_phase_name(phase) << ',' << perceiving << ',' << estimate.valid << ','
+        << estimate.pixels_passed << ',' << estimate.inliers << ',';
+    if (estimate.valid) {
+      out << num(estimate.centre_px.x()) << ',' << num(estimate.centre_px.y()) << ','
+          << num(estimate.radius_px) << ',' << num(estimate.mean_range_m) << ','
+          << num(estimate.centre_S_m.x()) << ',' << num(estimate.centre_S_m.y()) << ','
+          << num(estimate.centre_S_m.z()) << ',';
+    } else {
+      out << ",,,,,,,";
+    }
+    out << num(uv.x()) << ',' << num(uv.y()) << ',' << num(p_S.x()) << ',' << num(p_S.y()) << ','
+        << num(p_S.z()) << ',' << num(p_S.norm()) << ',' << num(err_px) << ',' << num(err_m)
+        << ',' << num(err_range) << ',' << num(judge_.along_m()) << ','
+        << num(judge_.radial_m()) << ',' << num(c.base_speed_mps) << ','
+        << num(c.base_yaw_rate_radps) << ',' << num(c.turret_angle_rad) << ','
+        << num(c.lift_height_m) << '\n';
+    if (overlay_) {
+      char stem[32];
+      std::snprintf(stem, sizeof stem, "%06llu", static_cast<unsigned long long>(frame.sequence));
+      write_file_atomic(run_dir_ + "/frames/" + p_.sensor + "/" + stem + "_overlay.png",
+                        drogue_overlay_png(frame, estimate));
+    }
+  }
+
+  double lidar_period() const { return 1.0 / lidar_->params().rate_hz; }
+
+  std::string name_;
+  DrogueGroundTestParams p_;
+  GroundTestGuidance guidance_;
+  CatchJudge judge_;
+  bool overlay_;
+  std::string run_dir_;
+  FlashLidarSensor* lidar_ = nullptr;
+  std::shared_ptr<GroundRobotPort> robot_;
+  std::shared_ptr<DrogueTarget> drogue_;
+  std::unique_ptr<StreamedFile> estimates_;
+  std::uint64_t frames_seen_ = 0;
+  std::optional<double> last_frame_s_, done_at_s_;
+  bool finished_ = false;
+  std::int64_t perceived_ = 0, detections_ = 0;
+  std::vector<double> centre_error_px_, centre_error_m_, range_error_m_;
+};
+
+}  // namespace
+
+DrogueGroundTestParams drogue_ground_test_from_yaml(const YAML::Node& n) {
+  DrogueGroundTestParams p;
+  p.sensor = n["sensor"].as<std::string>();
+  p.robot = n["robot"].as<std::string>();
+  p.drogue = n["drogue"].as<std::string>();
+  const YAML::Node per = n["perception"];
+  p.perception.method = method_from_name(per["method"].as<std::string>());
+  p.perception.intensity_floor_counts = per["intensity_floor_counts"].as<double>();
+  p.perception.intensity_at_1m_counts = per["intensity_at_1m_counts"].as<double>();
+  p.perception.intensity_cap_counts = per["intensity_cap_counts"].as<double>();
+  p.perception.min_pixels = per["min_pixels"].as<int>();
+  p.perception.ransac_centre = per["ransac_centre"].as<bool>();
+  p.perception.ransac_centre_tolerance_px = per["ransac_centre_tolerance_px"].as<double>();
+  p.perception.ransac_range = per["ransac_range"].as<bool>();
+  p.perception.ransac_range_tolerance_m = per["ransac_range_tolerance_m"].as<double>();
+  p.perception.ransac_iterations = per["ransac_iterations"].as<int>();
+  const YAML::Node g = n["guidance"];
+  p.guidance.tracking = g["mode"].as<std::string>() == "tracking";
+  p.guidance.trail_distance_m = g["trail_distance_m"].as<double>();
+  p.guidance.precontact_distance_m = g["precontact_distance_m"].as<double>();
+  p.guidance.cruise_speed_mps = g["cruise_speed_mps"].as<double>();
+  p.guidance.braking_mps2 = g["braking_mps2"].as<double>();
+  p.guidance.station_tolerance_m = g["station_tolerance_m"].as<double>();
+  p.guidance.settle_s = g["settle_s"].as<double>();
+  p.guidance.closure_speed_mps = g["closure_speed_mps"].as<double>();
+  p.guidance.distance_threshold_m = g["distance_threshold_m"].as<double>();
+  p.guidance.hold_speed_mps = g["hold_speed_mps"].as<double>();
+  p.guidance.hold_ahead_m = g["hold_ahead_m"].as<double>();
+  p.guidance.smoothing_time_s = g["smoothing_time_s"].as<double>();
+  p.catch_criteria.capture_radius_m = n["catch"]["capture_radius_m"].as<double>();
+  p.catch_criteria.tube_length_m = n["catch"]["tube_length_m"].as<double>();
+  p.end_after_hold_s = n["end_after_hold_s"].as<double>();
+  return p;
+}
+
+void register_drogue_ground_test(Extensions& extensions) {
+  ComponentType type;
+  type.name = "drogue_ground_test";
+  type.description =
+      "seed 000 ground test: Sec. 3.4 drogue centre -> Sec. 3.5 guidance -> robot, AARD catch";
+  type.resolve = resolve;
+  type.create_pipeline = [](const PipelineSpec& spec, World& world, PipelineRuntime& runtime) {
+    return std::unique_ptr<SimPipeline>(std::make_unique<DrogueGroundTest>(spec, world, runtime));
+  };
+  extensions.pipelines.add(std::move(type));
+}
+
+}  // namespace vtr
