@@ -8,7 +8,9 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-double wrap_angle(double a) { return std::remainder(a, 2 * kPi); }
+double wrap_angle(double a) {
+  return std::remainder(a, 2 * kPi);
+}
 
 }  // namespace
 
@@ -41,8 +43,8 @@ GroundTestGuidance::Estimate GroundTestGuidance::observe(const DrogueObservation
     const double heading = fb.odometry_yaw_rad + fb.turret_angle_rad;
     const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
     const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
-    const Eigen::Vector2d xy =
-        Eigen::Vector2d(fb.odometry_x_m, fb.odometry_y_m) + obs.p_S_m.z() * forward + obs.p_S_m.x() * right;
+    const Eigen::Vector2d xy = Eigen::Vector2d(fb.odometry_x_m, fb.odometry_y_m) +
+                               obs.p_S_m.z() * forward + obs.p_S_m.x() * right;
     e.valid = true;
     e.p_O_m = Eigen::Vector3d(xy.x(), xy.y(), fb.lift_height_m - obs.p_S_m.y());
     e.range_m = obs.range_m;

@@ -14,10 +14,10 @@ namespace vtr {
 /// One drogue observation from the perception: the estimated centre in the LiDAR's optical
 /// frame (x right, y down, z forward) and the mean range of the frame (seed 000 Sec. 3.4).
 struct DrogueObservation {
-  double stamp_s = 0.0;                            ///< exposure time, seconds
-  bool valid = false;                              ///< false: the frame was skipped (line 13)
+  double stamp_s = 0.0;                             ///< exposure time, seconds
+  bool valid = false;                               ///< false: the frame was skipped (line 13)
   Eigen::Vector3d p_S_m = Eigen::Vector3d::Zero();  ///< centre in the optical frame, metres
-  double range_m = 0.0;                            ///< "Distance" of Sec. 3.4 line 14, metres
+  double range_m = 0.0;                             ///< "Distance" of Sec. 3.4 line 14, metres
 };
 
 /// Approach phases of Sec. 3.5.
@@ -35,7 +35,7 @@ std::string approach_phase_name(ApproachPhase phase);
 /// Settings. Defaults are the paper's distances and closure rate.
 struct GroundTestGuidanceParams {
   bool tracking = false;  ///< false: each frame stands alone (Sec. 3.4); true: predict + smooth
-  double trail_distance_m = 21.336;      ///< Trail: 70 ft from the drogue (50 ft behind Pre-contact)
+  double trail_distance_m = 21.336;  ///< Trail: 70 ft from the drogue (50 ft behind Pre-contact)
   double precontact_distance_m = 6.096;  ///< Pre-contact: 20 ft behind the drogue
   double cruise_speed_mps = 0.6;         ///< speed toward Trail and Pre-contact, m/s
   double braking_mps2 = 0.2;             ///< planned deceleration into a station, m/s^2
@@ -46,9 +46,9 @@ struct GroundTestGuidanceParams {
   double hold_speed_mps = 0.3;           ///< reduced speed after capture, m/s
   double hold_ahead_m = 3.048;           ///< Hold: 10 ft past the average drogue location
   double smoothing_time_s = 0.4;         ///< tracking mode: alpha-beta filter time constant, s
-  PidGains pan{1.0, 0.0, 0.0, 0.0, -0.5, 0.5};  ///< bearing (rad) -> pan step (rad)
+  PidGains pan{1.0, 0.0, 0.0, 0.0, -0.5, 0.5};   ///< bearing (rad) -> pan step (rad)
   PidGains lift{1.0, 0.0, 0.0, 0.0, -0.3, 0.3};  ///< vertical offset (m) -> lift step (m)
-  PidGains yaw{0.8, 0.05, 0.0, 0.0, -0.6, 0.6};   ///< base-frame bearing (rad) -> yaw rate (rad/s)
+  PidGains yaw{0.8, 0.05, 0.0, 0.0, -0.6, 0.6};  ///< base-frame bearing (rad) -> yaw rate (rad/s)
 };
 
 /// The guidance state machine. Call update() on every LiDAR frame (valid or not) with the
@@ -68,7 +68,8 @@ class GroundTestGuidance {
   /// Average drogue location over the closure in the odometry frame (x, y: base start frame;
   /// z: height above the lift's lowest sensor position), metres. Zero before the closure.
   Eigen::Vector3d average_drogue_odometry_m() const {
-    return drogue_count_ > 0 ? Eigen::Vector3d(drogue_sum_ / drogue_count_) : Eigen::Vector3d::Zero();
+    return drogue_count_ > 0 ? Eigen::Vector3d(drogue_sum_ / drogue_count_)
+                             : Eigen::Vector3d::Zero();
   }
 
  private:

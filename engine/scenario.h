@@ -142,7 +142,7 @@ struct PipelineSpec {
 /// What a run writes besides the summary.
 struct RecordSpec {
   double truth_rate_hz = 50.0;  ///< truth.csv row rate, Hz; must divide 1/dt_s
-  bool overlay = false;  ///< pipelines draw an overlay PNG for each recorded sensor frame
+  bool overlay = false;         ///< pipelines draw an overlay PNG for each recorded sensor frame
 };
 
 /// A complete scenario.

@@ -7,9 +7,9 @@ namespace vtr {
 
 /// Ground truth of a drogue for the catch criteria and error metrics.
 struct DrogueTarget {
-  std::size_t body = 0;        ///< world body whose origin is the canopy ring's centre and whose
-                               ///< +x is the drogue axis, pointing at the receiver
-  double outer_radius_m = 0.0; ///< canopy ring outer radius, metres
+  std::size_t body = 0;         ///< world body whose origin is the canopy ring's centre and whose
+                                ///< +x is the drogue axis, pointing at the receiver
+  double outer_radius_m = 0.0;  ///< canopy ring outer radius, metres
 };
 
 }  // namespace vtr

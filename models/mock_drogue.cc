@@ -91,8 +91,8 @@ MotionSpec plane_movement(const MockDrogueParams& p) {
 }
 
 std::size_t add_part(World& world, const std::string& name, btCollisionShape* shape,
-              std::shared_ptr<const TriangleMesh> visual, const std::string& material,
-              const EntitySpec& entity, const MotionSpec& motion, const Scenario& scenario) {
+                     std::shared_ptr<const TriangleMesh> visual, const std::string& material,
+                     const EntitySpec& entity, const MotionSpec& motion, const Scenario& scenario) {
   BodySpec body;
   body.name = name;
   body.shape = shape;

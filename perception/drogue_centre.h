@@ -18,9 +18,9 @@ struct DrogueCentreParams {
   /// Minimum intensity at range r: clamp(intensity_at_1m_counts / r^2, floor, cap),
   /// counts (Sec. 3.4 line 7: "range associated minimum intensity threshold").
   double intensity_floor_counts = 200.0;
-  double intensity_at_1m_counts = 0.0;  ///< counts * m^2; 0 = a constant threshold
+  double intensity_at_1m_counts = 0.0;   ///< counts * m^2; 0 = a constant threshold
   double intensity_cap_counts = 2048.0;  ///< the threshold never exceeds this, counts (saturation)
-  int min_pixels = 10;                  ///< fewer pixels: skip the frame (Sec. 3.4 line 13)
+  int min_pixels = 10;                   ///< fewer pixels: skip the frame (Sec. 3.4 line 13)
   CircleFitMethod method = CircleFitMethod::kTaubinNewton;  ///< Sec. 3.4 line 15
   bool ransac_centre = false;                               ///< RANSAC on the 2-D circle (Sec. 2.4)
   double ransac_centre_tolerance_px = 1.0;  ///< inlier distance to the circle, pixels

@@ -42,8 +42,8 @@ void positive(const ConfigNode& node, const char* key, double& value, YAML::Node
 YAML::Node resolve_perception(const ConfigNode& n, DrogueCentreParams& p) {
   n.expect_map();
   YAML::Node out(YAML::NodeType::Map);
-  p.method = method_from_name(
-      n.has("method") ? parse_choice(n.child("method"), method_names()) : "taubin_newton");
+  p.method = method_from_name(n.has("method") ? parse_choice(n.child("method"), method_names())
+                                              : "taubin_newton");
   out["method"] = circle_fit_method_name(p.method);
   for (auto [key, value] : {std::pair{"intensity_floor_counts", &p.intensity_floor_counts},
                             {"intensity_at_1m_counts", &p.intensity_at_1m_counts},
@@ -64,8 +64,7 @@ YAML::Node resolve_perception(const ConfigNode& n, DrogueCentreParams& p) {
   out["ransac_range"] = p.ransac_range;
   positive(n, "ransac_range_tolerance_m", p.ransac_range_tolerance_m, out);
   const auto iterations = n.get<std::int64_t>("ransac_iterations", p.ransac_iterations);
-  n.check(iterations >= 1 && iterations <= 1000000, "ransac_iterations",
-          "must be in [1, 1000000]");
+  n.check(iterations >= 1 && iterations <= 1000000, "ransac_iterations", "must be in [1, 1000000]");
   p.ransac_iterations = static_cast<int>(iterations);
   out["ransac_iterations"] = p.ransac_iterations;
   n.reject_unknown_keys();
@@ -123,7 +122,8 @@ YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
     item.child("sensor").fail("no flash_lidar sensor named '" + sensor + "'");
   out["sensor"] = sensor;
   out["robot"] = require_entity(item, "robot", {"ground_robot"}, scenario);
-  const std::string drogue = require_entity(item, "drogue", {"mock_drogue", "ma3_drogue"}, scenario);
+  const std::string drogue =
+      require_entity(item, "drogue", {"mock_drogue", "ma3_drogue"}, scenario);
   out["drogue"] = drogue;
   DrogueGroundTestParams p;
   out["perception"] = resolve_perception(item.child_or_null("perception"), p.perception);
@@ -274,11 +274,10 @@ class DrogueGroundTest final : public SimPipeline {
       out << ",,,,,,,";
     }
     out << num(uv.x()) << ',' << num(uv.y()) << ',' << num(p_S.x()) << ',' << num(p_S.y()) << ','
-        << num(p_S.z()) << ',' << num(p_S.norm()) << ',' << num(err_px) << ',' << num(err_m)
-        << ',' << num(err_range) << ',' << num(judge_.along_m()) << ','
-        << num(judge_.radial_m()) << ',' << num(c.base_speed_mps) << ','
-        << num(c.base_yaw_rate_radps) << ',' << num(c.turret_angle_rad) << ','
-        << num(c.lift_height_m) << '\n';
+        << num(p_S.z()) << ',' << num(p_S.norm()) << ',' << num(err_px) << ',' << num(err_m) << ','
+        << num(err_range) << ',' << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
+        << num(c.base_speed_mps) << ',' << num(c.base_yaw_rate_radps) << ','
+        << num(c.turret_angle_rad) << ',' << num(c.lift_height_m) << '\n';
     if (overlay_) {
       char stem[32];
       std::snprintf(stem, sizeof stem, "%06llu", static_cast<unsigned long long>(frame.sequence));

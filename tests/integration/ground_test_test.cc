@@ -24,8 +24,8 @@ ShippedRun run_shipped(const std::string& name, std::uint64_t seed,
   ScenarioOverrides overrides;
   overrides.seed = seed;
   overrides.set = std::move(set);
-  const Scenario s = load_scenario_file(std::string(VTR_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
-                                        overrides, test::extensions());
+  const Scenario s = load_scenario_file(
+      std::string(VTR_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides, test::extensions());
   ShippedRun run;
   run.summary = test::run_in_temp_dir(s, name + "-" + std::to_string(seed), &run.dir);
   return run;
@@ -111,9 +111,9 @@ TEST(GroundTest, Fov9SeesOnlyTheTapeLosesPartOfTheRingAndStillCaptures) {
 }
 
 TEST(GroundTest, EstimatesCsvAndOverlaysAreWritten) {
-  const ShippedRun run = run_shipped(
-      "ground_test_fov30", 1,
-      {"duration_s=0.2", "sensors.lidar.record=true", "record.overlay=true"});
+  const ShippedRun run =
+      run_shipped("ground_test_fov30", 1,
+                  {"duration_s=0.2", "sensors.lidar.record=true", "record.overlay=true"});
   auto csv = read_csv(run.dir + "/estimates.csv");
   ASSERT_EQ(csv["t_s"].size(), 6u);  // frames at 0, 0.04, ..., 0.2 s
   EXPECT_EQ(csv["phase"][0], "trail");
