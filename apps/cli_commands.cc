@@ -13,6 +13,7 @@
 #include "engine/input_error.h"
 #include "engine/runner.h"
 #include "engine/shipped_scenarios.h"
+#include "sensors/pixels_on_target.h"
 
 namespace vtr {
 namespace {
@@ -103,6 +104,15 @@ int scenarios_command() {
     std::cout << std::left << std::setw(static_cast<int>(width) + 2) << s.name
               << shipped_scenario_summary(s) << (is_default ? " [default]" : "") << '\n';
   }
+  return 0;
+}
+
+int pixels_on_target_command(const PixelsOnTargetCommand& command) {
+  std::vector<double> ranges_m;
+  for (int half_feet = 30; half_feet <= 100; ++half_feet)
+    ranges_m.push_back(half_feet * 0.5 * 0.3048);
+  write_pixels_on_target_figure(pixels_on_target(command.fovs_deg, ranges_m), command.out_dir);
+  std::cout << command.out_dir << "/pixels_on_target.csv" << std::endl;
   return 0;
 }
 

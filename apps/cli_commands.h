@@ -26,4 +26,12 @@ int validate_command(const std::string& scenario, const std::vector<std::string>
 /// `vtr scenarios`: the shipped scenarios with one line each.
 int scenarios_command();
 
+/// Options of `vtr pixels-on-target`.
+struct PixelsOnTargetCommand {
+  std::string out_dir = "figures";          ///< where the CSV and pictures go
+  std::vector<double> fovs_deg = {30, 45};  ///< lenses (seed 000 Fig. 2: 30 and 45 deg)
+};
+/// `vtr pixels-on-target`: Fig. 2 from 15 to 50 ft in 0.5 ft steps; prints the CSV path.
+int pixels_on_target_command(const PixelsOnTargetCommand& command);
+
 }  // namespace vtr

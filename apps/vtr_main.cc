@@ -43,6 +43,14 @@ int main(int argc, char** argv) {
 
   CLI::App* scenarios_app = app.add_subcommand("scenarios", "List the shipped scenarios");
 
+  vtr::PixelsOnTargetCommand pixels;
+  CLI::App* pixels_app = app.add_subcommand(
+      "pixels-on-target", "Seed 000 Fig. 2: pixels on a 27 in target vs range (CSV + PNG + SVG)");
+  pixels_app->add_option("--out", pixels.out_dir, "Output directory")->capture_default_str();
+  pixels_app->add_option("--fov", pixels.fovs_deg, "Lens field of view, degrees (repeatable)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 170.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +64,7 @@ int main(int argc, char** argv) {
     if (*run_app) return vtr::run_command(run, g_stop_requested);
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);
     if (*scenarios_app) return vtr::scenarios_command();
+    if (*pixels_app) return vtr::pixels_on_target_command(pixels);
   } catch (const vtr::InputError& e) {
     std::cerr << "vtr: error: " << e.what() << std::endl;
     return 2;

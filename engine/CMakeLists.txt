@@ -37,6 +37,7 @@ vtr_library(vtr_engine
   ${embedded})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
 add_subdirectory(render)
+add_subdirectory(plot)
 target_link_libraries(vtr_engine
   PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

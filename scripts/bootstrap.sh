@@ -11,7 +11,7 @@ cd "$here"
 packages=(
   cmake ninja-build g++ pkg-config
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libtinygltf-dev libstb-dev libassimp-dev libosmesa6-dev
+  libtinygltf-dev libstb-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
   libgtest-dev libbenchmark-dev clang-format
 )
 

@@ -11,5 +11,6 @@ vtr_library(vtr_sensors
   flash_lidar_sensor.cc
   lidar_frame_io.cc
   peregrine_codec.cc
+  pixels_on_target.cc
   sensor_mount.cc)
-target_link_libraries(vtr_sensors PUBLIC vtr_frames vtr_engine vtr_perception Eigen3::Eigen PRIVATE ${STB_LIBRARY})
+target_link_libraries(vtr_sensors PUBLIC vtr_frames vtr_engine vtr_perception Eigen3::Eigen PRIVATE vtr_plot ${STB_LIBRARY})

@@ -62,6 +62,7 @@ vtr_test(gl_range_renderer_test engine/render/gl_range_renderer_test.cc LIBS vtr
 vtr_test(flash_lidar_model_test sensors/flash_lidar_model_test.cc LIBS vtr_sensors)
 vtr_test(lidar_frame_io_test sensors/lidar_frame_io_test.cc LIBS vtr_sensors)
 vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_test_support LABELS render)
+vtr_test(pixels_on_target_test sensors/pixels_on_target_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(lens_distortion_test perception/lens_distortion_test.cc LIBS vtr_perception)
 add_dependencies(flash_lidar_sensor_test vtr)
 vtr_test(peregrine_codec_test sensors/peregrine_codec_test.cc LIBS vtr_sensors)

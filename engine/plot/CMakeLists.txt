@@ -1,0 +1,4 @@
+# Plots for users (figures, reports): PLplot with its cairo driver, from Debian.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+vtr_library(vtr_plot line_plot.cc)
+target_link_libraries(vtr_plot PRIVATE PkgConfig::PLPLOT)

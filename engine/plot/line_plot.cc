@@ -1,0 +1,77 @@
+#include "engine/plot/line_plot.h"
+
+#include <plplot/plplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace vtr {
+
+void write_line_plot(const LinePlot& plot, const std::string& path, int width_px, int height_px) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".png" && ext != ".svg") throw std::runtime_error(path + ": plots are .png or .svg");
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  for (const PlotSeries& s : plot.series) {
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x_min = std::min(x_min, s.x[i]), x_max = std::max(x_max, s.x[i]);
+      y_min = std::min(y_min, s.y[i]), y_max = std::max(y_max, s.y[i]);
+    }
+  }
+  if (!(x_min <= x_max)) throw std::runtime_error(path + ": nothing to plot");
+  if (x_max == x_min) x_max = x_min + 1;
+  y_min = std::min(y_min, 0.0);
+  y_max = y_max > y_min ? y_min + 1.08 * (y_max - y_min) : y_min + 1;
+  const std::string partial = path + ".partial";
+  plsdev(ext == ".png" ? "pngcairo" : "svgcairo");
+  plsfnam(partial.c_str());
+  const std::string geometry = std::to_string(width_px) + "x" + std::to_string(height_px);
+  plsetopt("geometry", geometry.c_str());
+  plscolbg(255, 255, 255);
+  plinit();
+  plscol0(15, 0, 0, 0);
+  plcol0(15);
+  plenv(x_min, x_max, y_min, y_max, 0, 2);  // axes with a grid
+  pllab(plot.x_label.c_str(), plot.y_label.c_str(), plot.title.c_str());
+  std::vector<PLINT> opts, colours, line_styles, marker_colours;
+  std::vector<PLFLT> widths, marker_scales;
+  std::vector<PLINT> marker_counts;
+  std::vector<const char*> texts, symbols;
+  for (std::size_t k = 0; k < plot.series.size(); ++k) {
+    const PlotSeries& s = plot.series[k];
+    const auto colour = static_cast<PLINT>(1 + k % 14);
+    plscol0(colour, s.rgb[0], s.rgb[1], s.rgb[2]);
+    plcol0(colour);
+    std::vector<PLFLT> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
+    const auto n = static_cast<PLINT>(std::min(x.size(), y.size()));
+    if (s.markers) {
+      plstring(n, x.data(), y.data(), "#(728)");  // the legend's symbol
+    } else {
+      plwidth(2.0);
+      plline(n, x.data(), y.data());
+    }
+    opts.push_back(s.markers ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
+    colours.push_back(colour);
+    marker_colours.push_back(colour);
+    line_styles.push_back(1);
+    widths.push_back(2.0);
+    marker_scales.push_back(1.0);
+    marker_counts.push_back(1);
+    texts.push_back(s.label.c_str());
+    symbols.push_back("#(728)");
+  }
+  plcol0(15);
+  PLFLT legend_w = 0, legend_h = 0;
+  const auto count = static_cast<PLINT>(plot.series.size());
+  pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 15, 1, 0,
+           0, count, opts.data(), 1.0, 1.0, 2.0, 1.0, colours.data(), texts.data(), nullptr,
+           nullptr, nullptr, nullptr, colours.data(), line_styles.data(), widths.data(),
+           marker_colours.data(), marker_scales.data(), marker_counts.data(), symbols.data());
+  plend();
+  std::filesystem::rename(partial, path);
+}
+
+}  // namespace vtr
