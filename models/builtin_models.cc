@@ -2,6 +2,7 @@
 
 #include "models/conference_room.h"
 #include "models/ground_robot.h"
+#include "models/ma3_drogue.h"
 #include "models/mock_drogue.h"
 
 namespace vtr {
@@ -9,6 +10,7 @@ namespace vtr {
 void register_builtin_models(Extensions& extensions) {
   extensions.models.add(conference_room_model_type());
   extensions.models.add(ground_robot_model_type());
+  extensions.models.add(ma3_drogue_model_type());
   extensions.models.add(mock_drogue_model_type());
 }
 

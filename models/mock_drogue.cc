@@ -11,6 +11,7 @@
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
 #include "models/drogue_target.h"
+#include "models/plane_movement.h"
 
 namespace vtr {
 namespace {
@@ -79,17 +80,6 @@ Eigen::Isometry3d along_x(double x) {
   return X;
 }
 
-MotionSpec plane_movement(const MockDrogueParams& p) {
-  MotionSpec motion;
-  if (p.motion_amplitude_m > 0.0 && p.motion_rate_hz > 0.0) {
-    motion.sinusoids.push_back(
-        {SinusoidSpec::Axis::kY, p.motion_amplitude_m, p.motion_rate_hz, 0.0});
-    motion.sinusoids.push_back(
-        {SinusoidSpec::Axis::kZ, p.motion_amplitude_m, 0.7 * p.motion_rate_hz, 90.0});
-  }
-  return motion;
-}
-
 std::size_t add_part(World& world, const std::string& name, btCollisionShape* shape,
                      std::shared_ptr<const TriangleMesh> visual, const std::string& material,
                      const EntitySpec& entity, const MotionSpec& motion, const Scenario& scenario) {
@@ -147,7 +137,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     append(*rods_mesh, make_cylinder_mesh(p.rod_radius_m, length, 12), X);
     rods->addChildShape(to_bt(X), make_collision_shape(rod, false, world).shape);
   }
-  const MotionSpec motion = plane_movement(p);
+  const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz);
   const std::size_t rings_body =
       add_part(world, entity.name + "/rings", world.own_shape(std::move(rings)), rings_mesh,
                p.tape_material, entity, motion, scenario);

@@ -71,3 +71,4 @@ vtr_test(drogue_centre_test perception/drogue_centre_test.cc LIBS vtr_perception
 vtr_test(drogue_centre_render_test sensors/drogue_centre_render_test.cc LIBS vtr_sensors LABELS render)
 vtr_test(mock_drogue_test models/mock_drogue_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(ground_robot_test models/ground_robot_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(ma3_drogue_test models/ma3_drogue_test.cc LIBS vtr_test_support LABELS render)

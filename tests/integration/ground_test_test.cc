@@ -57,6 +57,10 @@ TEST(GroundTest, Fov45CapturesForSeveralSeeds) {
   for (std::uint64_t seed : {1u, 2u}) expect_capture("ground_test_fov45", seed, 0.7);
 }
 
+TEST(GroundTest, Ma3DrogueMeshIsCapturedToo) {
+  expect_capture("ground_test_ma3", 1, 0.95);
+}
+
 TEST(GroundTest, Fov30CentreErrorsAreSmall) {
   const ShippedRun run = run_shipped("ground_test_fov30", 4);
   const nlohmann::json& m = run.summary.metrics;

@@ -1,0 +1,57 @@
+name: ground_test_ma3
+description: >-
+  Seed 000 Sec. 3.5 ground test with the 30 deg lens against the MA-3 drogue meshes instead of the
+  mock-up: the ground robot starts in one corner of the
+  90 x 44 ft conference room, 96.2 ft from the mock drogue in the opposite corner, and closes on it
+  autonomously (Trail -> Pre-contact -> 1.5 ft/s closure -> Hold) while the drogue wanders in the
+  vertical plane; a flash LiDAR with defect pixels (Fig. 17) feeds the Sec. 3.4 estimator.
+seed: 1
+duration_s: 150
+physics: {dt_s: 0.002}
+world:
+  bounds_m: {min: [-15, -8, -1], max: [15, 8, 4]}
+materials:
+  carpet: {reflectivity: 0.08, color_rgb: [0.25, 0.22, 0.2], friction: 0.9}
+  wall: {reflectivity: 0.15, color_rgb: [0.8, 0.8, 0.75]}
+  tape: {reflectivity: 0.9, retroreflective: true, color_rgb: [0.9, 0.9, 0.9]}
+  cardboard: {reflectivity: 0.3, color_rgb: [0.6, 0.5, 0.35]}
+  robot_paint: {reflectivity: 0.2, color_rgb: [0.2, 0.2, 0.25]}
+entities:
+  - name: room
+    model: conference_room
+    params: {floor_material: carpet, wall_material: wall}
+  # Opposite corners, facing each other along the room's diagonal (Sec. 3.5). The diagonal is
+  # 100.2 ft; with the robot's footprint inside the walls and 0.5 m left behind the drogue for the
+  # robot's nose, the sensor starts 29.33 m (96.2 ft) away (Fig. 17's first estimate: 95 ft).
+  - name: robot
+    model: ground_robot
+    pose: {xyz_m: [-13.336, -6.3456, 0], rpy_deg: [0, 0, 25.3]}
+    params: {body_material: robot_paint}
+  - name: drogue
+    model: ma3_drogue
+    pose: {xyz_m: [13.26, 6.23, 1.0], rpy_deg: [0, 0, 205.3]}
+    params: {ring_material: tape, canopy_material: cardboard, centre_body_material: tape,
+             motion_amplitude_m: 0.15, motion_rate_hz: 0.04}
+sensors:
+  - name: lidar
+    type: flash_lidar
+    preset: asc_128
+    mount: {entity: robot/head, xyz_m: [0.09, 0, 0.03]}  # on the head's front face
+    fov_deg: 30
+    rate_hz: 25
+    # Sensor in the loop (Sec. 2.4): the gain is lowered until mainly the retro tape is bright.
+    laser: {gain: 0.05}
+    noise: {dead_pixel_fraction: 0.003}
+    record: false
+pipelines:
+  - name: ground_test
+    type: drogue_ground_test
+    sensor: lidar
+    robot: robot
+    drogue: drogue
+    # Line 7: the range-dependent threshold, 20 % of the tape's expected return, 30 to 2048 counts.
+    perception: {intensity_floor_counts: 30, intensity_at_1m_counts: 1.8e6,
+                 intensity_cap_counts: 2048}
+    # The corner leaves no room for Hold 10 ft past the drogue (Sec. 3.5): stop 0.15 m past it.
+    guidance: {hold_ahead_m: 0.15}
+record: {truth_rate_hz: 50}
