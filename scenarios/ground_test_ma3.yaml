@@ -2,7 +2,7 @@ name: ground_test_ma3
 description: >-
   Seed 000 Sec. 3.5 ground test with the 30 deg lens against the MA-3 drogue meshes instead of the
   mock-up: the ground robot starts in one corner of the
-  90 x 44 ft conference room, 96.2 ft from the mock drogue in the opposite corner, and closes on it
+  90 x 44 ft conference room, 96.2 ft from the drogue in the opposite corner, and closes on it
   autonomously (Trail -> Pre-contact -> 1.5 ft/s closure -> Hold) while the drogue wanders in the
   vertical plane; a flash LiDAR with defect pixels (Fig. 17) feeds the Sec. 3.4 estimator.
 seed: 1

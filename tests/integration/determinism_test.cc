@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+
 #include "tests/test_support.h"
 
 namespace vtr {
@@ -28,6 +30,9 @@ void expect_identical_runs(const std::string& scenario_arg, const std::string& t
     const std::string x = test::read_file(a + "/" + file);
     EXPECT_FALSE(x.empty()) << file;
     EXPECT_TRUE(x == test::read_file(b + "/" + file)) << file << " differs";
+  }
+  if (std::filesystem::exists(a + "/estimates.csv")) {  // pipelines: estimates and commands too
+    EXPECT_TRUE(test::read_file(a + "/estimates.csv") == test::read_file(b + "/estimates.csv"));
   }
   EXPECT_EQ(summary_without_wall_clock(a), summary_without_wall_clock(b));
   EXPECT_EQ(summary_without_wall_clock(a)["seed"], 11);

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <complex>
 
 #include <cmath>
 #include <cstdio>
@@ -278,6 +281,70 @@ TEST(CircleFit, Fig7Fig8InnerRingUpsetsLevenbergMarquardtAndKarimakiNotTaubin) {
   // asymmetric data pull every fit (Taubin by ~2.8 px here); the upset ones stay the worst.
   for (const CircleFitMethod m : {CircleFitMethod::kLevenbergMarquardt, CircleFitMethod::kKarimaki})
     EXPECT_GT(worst[m].both_occluded, worst[CircleFitMethod::kTaubinNewton].both_occluded);
+}
+
+// Independent reference for the algebraic fits (Chernov's matrix form, seed 000 refs. [58, 65]):
+// the circle A z + B x + C y + D = 0 minimising A^T M A subject to A^T N A = 1 is the generalised
+// eigenvector M A = eta N A with the smallest non-negative eta. Solved here with Eigen's general
+// eigen-solver on M^-1 N (largest positive 1/eta), on raw (uncentred) weighted moments.
+Eigen::Vector2d reference_algebraic_centre(const std::vector<WeightedPoint>& pts,
+                                           const std::string& which) {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  double W = 0, mx = 0, my = 0, mz = 0;
+  for (const auto& p : pts) {
+    const double z = p.x * p.x + p.y * p.y;
+    const Eigen::Vector4d row(z, p.x, p.y, 1.0);
+    M += p.w * row * row.transpose();
+    W += p.w, mx += p.w * p.x, my += p.w * p.y, mz += p.w * z;
+  }
+  M /= W, mx /= W, my /= W, mz /= W;
+  Eigen::Matrix4d pratt, taubin;
+  pratt << 0, 0, 0, -2, 0, 1, 0, 0, 0, 0, 1, 0, -2, 0, 0, 0;
+  taubin << 4 * mz, 2 * mx, 2 * my, 0, 2 * mx, 1, 0, 0, 2 * my, 0, 1, 0, 0, 0, 0, 0;
+  const Eigen::Matrix4d N = which == "pratt"    ? pratt
+                            : which == "taubin" ? taubin
+                                                : Eigen::Matrix4d(2 * taubin - pratt);
+  const Eigen::EigenSolver<Eigen::Matrix4d> eig(M.inverse() * N);
+  int best = -1;
+  for (int k = 0; k < 4; ++k) {
+    const std::complex<double> inv_eta = eig.eigenvalues()[k];
+    if (std::abs(inv_eta.imag()) > 1e-9 * std::abs(inv_eta) || inv_eta.real() <= 0) continue;
+    if (best < 0 || inv_eta.real() > eig.eigenvalues()[best].real()) best = k;
+  }
+  const Eigen::Vector4d a = eig.eigenvectors().col(best).real();
+  return Eigen::Vector2d(-a[1] / (2 * a[0]), -a[2] / (2 * a[0]));
+}
+
+// Kasa's reference: the 3 x 3 normal equations of z = -(B x + C y + D), solved directly.
+Eigen::Vector2d reference_kasa_centre(const std::vector<WeightedPoint>& pts) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) {
+    const Eigen::Vector3d row(p.x, p.y, 1.0);
+    A += p.w * row * row.transpose();
+    b -= p.w * row * (p.x * p.x + p.y * p.y);
+  }
+  const Eigen::Vector3d s = A.inverse() * b;
+  return Eigen::Vector2d(-s[0] / 2, -s[1] / 2);
+}
+
+TEST(CircleFit, AlgebraicFitsMatchTheGeneralisedEigenproblemReference) {
+  for (double span : {2 * M_PI, M_PI, M_PI / 2}) {
+    auto pts = arc(span, 120, 0.5, 17);
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i].w = 1.0 / (8.0 + (i % 7) * 0.3);  // 1/range
+    const double tol = 1e-6;
+    EXPECT_LT((fit_circle(pts, CircleFitMethod::kKasa).centre - reference_kasa_centre(pts)).norm(),
+              tol);
+    for (const auto& [method, which] : {std::pair{CircleFitMethod::kPrattNewton, "pratt"},
+                                        {CircleFitMethod::kPrattSvd, "pratt"},
+                                        {CircleFitMethod::kTaubinNewton, "taubin"},
+                                        {CircleFitMethod::kTaubinSvd, "taubin"},
+                                        {CircleFitMethod::kHyperSvd, "hyper"}}) {
+      const Eigen::Vector2d ref = reference_algebraic_centre(pts, which);
+      EXPECT_LT((fit_circle(pts, method).centre - ref).norm(), tol)
+          << circle_fit_method_name(method) << " span " << span;
+    }
+  }
 }
 
 }  // namespace
