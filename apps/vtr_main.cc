@@ -18,6 +18,8 @@ extern "C" void request_stop(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   CLI::App app{"vtr - physics-based virtual test range for autonomous aerial refueling"};
   app.set_version_flag("--version", std::string("vtr ") + vtr::vtr_version());
   app.require_subcommand(1);
@@ -58,8 +60,6 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
   try {
     if (*run_app) return vtr::run_command(run, g_stop_requested);
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);

@@ -116,6 +116,7 @@ void GroundTestGuidance::advance_phase(const Estimate& e, const GroundRobotFeedb
                                                   : Eigen::Vector2d(std::cos(fb.odometry_yaw_rad),
                                                                     std::sin(fb.odometry_yaw_rad));
         hold_goal_ = average + params_.hold_ahead_m * hold_direction_;
+        last_drogue_ = e.p_O_m.head<2>();
         phase_ = ApproachPhase::kHold;
       }
       break;
@@ -134,13 +135,21 @@ GroundRobotCommand GroundTestGuidance::update(const DrogueObservation& obs,
   }
   const Eigen::Vector2d here(fb.odometry_x_m, fb.odometry_y_m);
   if (phase_ == ApproachPhase::kHold) {
-    // Blind: drive on along the closure line to 10 ft past the average drogue location.
-    const Eigen::Vector2d to_goal = hold_goal_ - here;
-    if (to_goal.dot(hold_direction_) <= 0.0) {
+    // Blind (Sec. 3.4 line 1 ended the perception loop): keep closing on the last drogue
+    // estimate (tracking: its prediction) at the closure rate until past it, which is the
+    // capture; then slow down and drive on to Hold, 10 ft past the average drogue location.
+    if (params_.tracking && track_valid_) {
+      track_p_ += track_v_ * dt_s;
+      last_drogue_ = track_p_.head<2>();
+    }
+    const bool captured = (last_drogue_ - here).dot(hold_direction_) <= 0.0;
+    const Eigen::Vector2d aim = captured ? hold_goal_ : last_drogue_;
+    const Eigen::Vector2d to_aim = aim - here;
+    if (captured && to_aim.dot(hold_direction_) <= 0.0) {
       phase_ = ApproachPhase::kDone;
     } else {
-      const double bearing = wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - fb.odometry_yaw_rad);
-      command_.base_speed_mps = params_.hold_speed_mps;
+      const double bearing = wrap_angle(std::atan2(to_aim.y(), to_aim.x()) - fb.odometry_yaw_rad);
+      command_.base_speed_mps = captured ? params_.hold_speed_mps : params_.closure_speed_mps;
       command_.base_yaw_rate_radps = yaw_pid_.update(bearing, 0.0, dt_s);
       return command_;
     }

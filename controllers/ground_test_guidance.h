@@ -25,7 +25,7 @@ enum class ApproachPhase {
   kTrail,       ///< drive to the Trail position, 50 ft behind Pre-contact
   kPreContact,  ///< drive to Pre-contact, 20 ft behind the drogue
   kClosure,     ///< close at 1.5 ft/s until Distance < threshold (Sec. 3.4 line 1)
-  kHold,        ///< continue blind at a reduced speed to 10 ft past the average drogue location
+  kHold,        ///< blind: close on the last estimate, then slow to 10 ft past the average drogue
   kDone,        ///< stopped at Hold
 };
 
@@ -96,6 +96,7 @@ class GroundTestGuidance {
   Eigen::Vector3d drogue_sum_ = Eigen::Vector3d::Zero();
   int drogue_count_ = 0;
   Eigen::Vector2d hold_goal_ = Eigen::Vector2d::Zero(), hold_direction_ = Eigen::Vector2d::UnitX();
+  Eigen::Vector2d last_drogue_ = Eigen::Vector2d::Zero();  // last estimate when perception ended
 };
 
 }  // namespace vtr

@@ -79,14 +79,22 @@ Eigen::Quaterniond KinematicTrajectory::orientation_at(double t_s) const {
 KinematicState KinematicTrajectory::evaluate(double t_s) const {
   KinematicState state;
   state.p_W_m = path_position(t_s, &state.v_W_mps);
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero(), rate = Eigen::Vector3d::Zero();
   for (const auto& sinusoid : motion_.sinusoids) {
     const int axis = static_cast<int>(sinusoid.axis);
     if (axis > 2) continue;
     const double omega = kTwoPi * sinusoid.frequency_hz;
     const double phase = omega * t_s + deg_to_rad(sinusoid.phase_deg);
-    state.p_W_m[axis] += sinusoid.amplitude * std::sin(phase);
-    state.v_W_mps[axis] += sinusoid.amplitude * omega * std::cos(phase);
+    offset[axis] += sinusoid.amplitude * std::sin(phase);
+    rate[axis] += sinusoid.amplitude * omega * std::cos(phase);
   }
+  if (motion_.sinusoids_in_body_frame) {
+    const Eigen::Matrix3d R = rotations_.front().toRotationMatrix();
+    offset = R * offset;
+    rate = R * rate;
+  }
+  state.p_W_m += offset;
+  state.v_W_mps += rate;
   state.q_WB = orientation_at(t_s);
   // Angular velocity by a central difference of the orientation: w = 2 * vec(dq * q^-1) / dt.
   constexpr double kHalfSpan = 1e-5;

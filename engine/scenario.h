@@ -109,6 +109,9 @@ struct MotionSpec {
   Interpolation interpolation = Interpolation::kLinear;
   std::vector<WaypointSpec> waypoints;  ///< strictly increasing t_s
   std::vector<SinusoidSpec> sinusoids;
+  /// false: x/y/z sinusoids move along world axes; true (models only): along the axes of the
+  /// first waypoint's orientation (the entity's initial pose), e.g. across a drogue's axis.
+  bool sinusoids_in_body_frame = false;
 };
 
 /// One thing in the world: a shape-based rigid body or a built-in model.

@@ -32,8 +32,10 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   p.motion_rate_hz = params.get<double>("motion_rate_hz", p.motion_rate_hz);
   params.check(p.motion_amplitude_m >= 0.0, "motion_amplitude_m", "must be >= 0 metres");
   params.check(p.motion_rate_hz >= 0.0, "motion_rate_hz", "must be >= 0 Hz");
+  p.motion_random_phase = params.get<bool>("motion_random_phase", p.motion_random_phase);
   out["motion_amplitude_m"] = number_node(p.motion_amplitude_m);
   out["motion_rate_hz"] = number_node(p.motion_rate_hz);
+  out["motion_random_phase"] = p.motion_random_phase;
   params.reject_unknown_keys();
   return out;
 }
@@ -62,7 +64,8 @@ std::size_t add_part(World& world, const EntitySpec& entity, const std::string& 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const Ma3DrogueParams p = ma3_drogue_params(entity.params);
   const double scale = p.outer_diameter_m / kAuthoredDiameterM;
-  const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz);
+  const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
+                                           p.motion_random_phase, scenario.seed, entity.name);
   const std::size_t ring = add_part(world, entity, "canopy_ring", "ma3_canopy_ring.gltf", scale,
                                     p.ring_material, motion, scenario);
   add_part(world, entity, "canopy", "ma3_canopy.gltf", scale, p.canopy_material, motion, scenario);
@@ -82,6 +85,7 @@ Ma3DrogueParams ma3_drogue_params(const YAML::Node& n) {
   p.centre_body_material = n["centre_body_material"].as<std::string>();
   p.motion_amplitude_m = n["motion_amplitude_m"].as<double>();
   p.motion_rate_hz = n["motion_rate_hz"].as<double>();
+  p.motion_random_phase = n["motion_random_phase"].as<bool>();
   return p;
 }
 

@@ -19,6 +19,7 @@ struct Ma3DrogueParams {
   std::string centre_body_material = "default";  ///< coupling (retroreflective in Fig. 5c)
   double motion_amplitude_m = 0.3;               ///< plane-movement amplitude, metres (0 = still)
   double motion_rate_hz = 0.1;                   ///< plane-movement rate, Hz
+  bool motion_random_phase = false;              ///< start phases drawn from the run's seed
 };
 
 /// Reads resolved params (as produced by the model type's resolver).

@@ -47,6 +47,7 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   p.motion_rate_hz = params.get<double>("motion_rate_hz", p.motion_rate_hz);
   params.check(p.motion_amplitude_m >= 0.0, "motion_amplitude_m", "must be >= 0 metres");
   params.check(p.motion_rate_hz >= 0.0, "motion_rate_hz", "must be >= 0 Hz");
+  p.motion_random_phase = params.get<bool>("motion_random_phase", p.motion_random_phase);
   params.reject_unknown_keys();
 
   YAML::Node out(YAML::NodeType::Map);
@@ -60,6 +61,7 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   out["rod_material"] = p.rod_material;
   out["motion_amplitude_m"] = number_node(p.motion_amplitude_m);
   out["motion_rate_hz"] = number_node(p.motion_rate_hz);
+  out["motion_random_phase"] = p.motion_random_phase;
   return out;
 }
 
@@ -137,7 +139,8 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     append(*rods_mesh, make_cylinder_mesh(p.rod_radius_m, length, 12), X);
     rods->addChildShape(to_bt(X), make_collision_shape(rod, false, world).shape);
   }
-  const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz);
+  const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
+                                           p.motion_random_phase, scenario.seed, entity.name);
   const std::size_t rings_body =
       add_part(world, entity.name + "/rings", world.own_shape(std::move(rings)), rings_mesh,
                p.tape_material, entity, motion, scenario);
@@ -160,6 +163,7 @@ MockDrogueParams mock_drogue_params(const YAML::Node& n) {
   p.rod_material = n["rod_material"].as<std::string>();
   p.motion_amplitude_m = n["motion_amplitude_m"].as<double>();
   p.motion_rate_hz = n["motion_rate_hz"].as<double>();
+  p.motion_random_phase = n["motion_random_phase"].as<bool>();
   return p;
 }
 

@@ -24,6 +24,7 @@ struct MockDrogueParams {
   std::string rod_material = "default";   ///< material of the rods
   double motion_amplitude_m = 0.3;        ///< wander amplitude in y and z, metres (0 = still)
   double motion_rate_hz = 0.1;            ///< wander frequency along y, Hz (z runs at 0.7 of it)
+  bool motion_random_phase = false;       ///< start phases drawn from the run's seed
 };
 
 /// Reads resolved params (as produced by the model type's resolver).

@@ -31,7 +31,7 @@ entities:
     pose: {xyz_m: [13.26, 6.23, 1.0], rpy_deg: [0, 0, 205.3]}
     # The canopy ring is a 4 in band of tape on cardboard (Fig. 12a): R_c is its inner edge.
     params: {tape_material: tape, rod_material: cardboard, tape_width_m: 0.1016, motion_amplitude_m: 0.15,
-             motion_rate_hz: 0.04}
+             motion_rate_hz: 0.04, motion_random_phase: true}
 sensors:
   - name: lidar
     type: flash_lidar

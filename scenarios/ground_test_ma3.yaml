@@ -31,7 +31,7 @@ entities:
     model: ma3_drogue
     pose: {xyz_m: [13.26, 6.23, 1.0], rpy_deg: [0, 0, 205.3]}
     params: {ring_material: tape, canopy_material: cardboard, centre_body_material: tape,
-             motion_amplitude_m: 0.15, motion_rate_hz: 0.04}
+             motion_amplitude_m: 0.15, motion_rate_hz: 0.04, motion_random_phase: true}
 sensors:
   - name: lidar
     type: flash_lidar

@@ -86,8 +86,9 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
 
 TEST(Cli, SigintEndsTheRunAsInterruptedWithCompleteFiles) {
   const std::string dir = test::make_temp_dir("cli-int") + "/run";
-  // 10^5 s of simulated time (5e7 steps) takes far longer than the 1 s before SIGINT arrives.
-  const int status = test::run_shell("timeout --preserve-status -s INT 1 " + kVtr +
+  // 10^5 s of simulated time (5e7 steps) takes far longer than the 3 s before SIGINT arrives
+  // (3 s, so that even a loaded sanitizer build has installed its handler by then).
+  const int status = test::run_shell("timeout --preserve-status -s INT 3 " + kVtr +
                                      " run conference_room --set duration_s=100000 --out " + dir +
                                      " >/dev/null 2>&1");
   EXPECT_EQ(status, 130);

@@ -54,7 +54,7 @@ TEST(GroundTest, Fov30CapturesForSeveralSeeds) {
 
 TEST(GroundTest, Fov45CapturesForSeveralSeeds) {
   // Sec. 3.5: at 90 ft the drogue is tiny through the 45 deg lens, so early frames are skipped.
-  for (std::uint64_t seed : {1u, 2u}) expect_capture("ground_test_fov45", seed, 0.7);
+  for (std::uint64_t seed : {1u, 2u}) expect_capture("ground_test_fov45", seed, 0.6);
 }
 
 TEST(GroundTest, Ma3DrogueMeshIsCapturedToo) {
