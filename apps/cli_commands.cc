@@ -80,6 +80,8 @@ int run_command(const RunCommand& command, const std::atomic<bool>& stop) {
             << " steps, " << summary.sim_time_s << " s simulated in " << std::setprecision(3)
             << summary.wall_time_s << " s";
   if (!summary.message.empty()) std::cerr << ": " << summary.message;
+  if (summary.metrics.contains("outcome") && summary.metrics["outcome"].is_string())
+    std::cerr << "; " << summary.metrics["outcome"].get<std::string>();  // a pipeline's verdict
   std::cerr << '\n';
   std::cout << options.run_dir << std::endl;
   return exit_code_for(summary);
