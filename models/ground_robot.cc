@@ -80,9 +80,6 @@ class GroundRobotDrive {
     const GroundRobotCommand& cmd = port_->command;
     GroundRobotFeedback& fb = port_->feedback;
     btRigidBody* base = world.bullet_body(base_);
-    world.bullet_body(turret_)->activate(true);
-    world.bullet_body(head_)->activate(true);
-    base->activate(true);
 
     // Encoders and limit switches.
     const double pan_limit = p_.turret_limit_deg * kPi / 180.0;

@@ -9,6 +9,7 @@
 #include "engine/world.h"
 #include "models/drogue_target.h"
 #include "models/plane_movement.h"
+#include "models/scripted_part.h"
 
 namespace vtr {
 namespace {
@@ -49,16 +50,9 @@ std::size_t add_part(World& world, const EntitySpec& entity, const std::string& 
   ShapeSpec shape;
   shape.kind = ShapeSpec::Kind::kMesh;
   shape.mesh = mesh;
-  BodySpec body;
-  body.name = entity.name + "/" + part;
-  body.shape = make_collision_shape(shape, false, world).shape;
-  body.kind = BodyKind::kKinematic;
-  body.material = scenario.materials.at(material);
-  body.material_name = material;
-  body.trajectory.emplace(motion, entity.pose);
-  body.visual_mesh = std::move(mesh);
-  body.contact_response = false;
-  return world.add_body(std::move(body));
+  return add_scripted_part(world, entity.name + "/" + part,
+                           make_collision_shape(shape, false, world).shape, std::move(mesh),
+                           material, entity, motion, scenario);
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {

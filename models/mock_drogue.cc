@@ -12,6 +12,7 @@
 #include "engine/world.h"
 #include "models/drogue_target.h"
 #include "models/plane_movement.h"
+#include "models/scripted_part.h"
 
 namespace vtr {
 namespace {
@@ -82,21 +83,6 @@ Eigen::Isometry3d along_x(double x) {
   return X;
 }
 
-std::size_t add_part(World& world, const std::string& name, btCollisionShape* shape,
-                     std::shared_ptr<const TriangleMesh> visual, const std::string& material,
-                     const EntitySpec& entity, const MotionSpec& motion, const Scenario& scenario) {
-  BodySpec body;
-  body.name = name;
-  body.shape = shape;
-  body.kind = BodyKind::kKinematic;
-  body.material = scenario.materials.at(material);
-  body.material_name = material;
-  body.trajectory.emplace(motion, entity.pose);
-  body.visual_mesh = std::move(visual);
-  body.contact_response = false;  // cardboard on a stick: the robot passes through it
-  return world.add_body(std::move(body));
-}
-
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const MockDrogueParams p = mock_drogue_params(entity.params);
   const double r_out = 0.5 * p.outer_diameter_m, r_in_ring = 0.5 * p.inner_ring_diameter_m;
@@ -142,11 +128,11 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
                                            p.motion_random_phase, scenario.seed, entity.name);
   const std::size_t rings_body =
-      add_part(world, entity.name + "/rings", world.own_shape(std::move(rings)), rings_mesh,
-               p.tape_material, entity, motion, scenario);
+      add_scripted_part(world, entity.name + "/rings", world.own_shape(std::move(rings)),
+                        rings_mesh, p.tape_material, entity, motion, scenario);
   world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{rings_body, r_out}));
-  add_part(world, entity.name + "/rods", world.own_shape(std::move(rods)), rods_mesh,
-           p.rod_material, entity, motion, scenario);
+  add_scripted_part(world, entity.name + "/rods", world.own_shape(std::move(rods)), rods_mesh,
+                    p.rod_material, entity, motion, scenario);
 }
 
 }  // namespace

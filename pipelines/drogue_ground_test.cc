@@ -170,15 +170,14 @@ class DrogueGroundTest final : public SimPipeline {
         p_(drogue_ground_test_from_yaml(spec.params)),
         guidance_(p_.guidance),
         judge_(p_.catch_criteria),
-        overlay_(runtime.scenario.record.overlay),
-        run_dir_(runtime.run_dir) {
+        overlay_(runtime.scenario.record.overlay) {
     lidar_ = dynamic_cast<FlashLidarSensor*>(runtime.find_sensor(p_.sensor));
     robot_ = world.port<GroundRobotPort>(p_.robot);
     drogue_ = world.port<DrogueTarget>(p_.drogue);
     if (lidar_ == nullptr || !robot_ || !drogue_)
       throw RunFailure("pipeline '" + name_ + "': sensor, robot or drogue port missing");
     overlay_ = overlay_ && lidar_->params().record;
-    estimates_ = std::make_unique<StreamedFile>(run_dir_ + "/estimates.csv");
+    estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
         << "t_s,frame,phase,perceiving,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,"
            "x_S_m,y_S_m,z_S_m,true_u_px,true_v_px,true_x_S_m,true_y_S_m,true_z_S_m,"
@@ -279,9 +278,7 @@ class DrogueGroundTest final : public SimPipeline {
         << num(c.base_speed_mps) << ',' << num(c.base_yaw_rate_radps) << ','
         << num(c.turret_angle_rad) << ',' << num(c.lift_height_m) << '\n';
     if (overlay_) {
-      char stem[32];
-      std::snprintf(stem, sizeof stem, "%06llu", static_cast<unsigned long long>(frame.sequence));
-      write_file_atomic(run_dir_ + "/frames/" + p_.sensor + "/" + stem + "_overlay.png",
+      write_file_atomic(lidar_->frame_file(frame.sequence, "_overlay.png"),
                         drogue_overlay_png(frame, estimate));
     }
   }
@@ -293,7 +290,6 @@ class DrogueGroundTest final : public SimPipeline {
   GroundTestGuidance guidance_;
   CatchJudge judge_;
   bool overlay_;
-  std::string run_dir_;
   FlashLidarSensor* lidar_ = nullptr;
   std::shared_ptr<GroundRobotPort> robot_;
   std::shared_ptr<DrogueTarget> drogue_;

@@ -99,9 +99,13 @@ Eigen::Isometry3d FlashLidarSensor::pose_in_world(const World& world) const {
   return optical_pose_in_world(world.state(body_).pose(), mount_);
 }
 
+std::string FlashLidarSensor::frame_file(std::uint64_t sequence, const std::string& suffix) const {
+  return frame_dir_ + "/" + frame_stem(sequence) + suffix;
+}
+
 void FlashLidarSensor::record(const FlashLidarFrame& f) {
   const std::string stem = frame_stem(f.sequence);
-  const std::string base = frame_dir_ + "/" + stem;
+  const std::string base = frame_file(f.sequence, "");
   write_file_atomic(base + "_range.npy",
                     npy_float32_bytes(lidar_range_image(f), f.height, f.width));
   write_file_atomic(base + "_intensity.npy",

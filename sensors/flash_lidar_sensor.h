@@ -30,6 +30,8 @@ class FlashLidarSensor final : public SimSensor {
   const FlashLidarFrame& last_frame() const { return frame_; }
   /// Pose of the optical frame in the world now (x right, y down, z forward), metres.
   Eigen::Isometry3d pose_in_world(const World& world) const;
+  /// Path of a file of recorded frame `sequence`: frames/NAME/NNNNNN + suffix (e.g. "_range.npy").
+  std::string frame_file(std::uint64_t sequence, const std::string& suffix) const;
   /// Resolved parameters.
   const FlashLidarParams& params() const { return params_; }
 

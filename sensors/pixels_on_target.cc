@@ -35,6 +35,7 @@ std::vector<PixelsOnTarget> pixels_on_target(const std::vector<double>& fovs_deg
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
   X_WS.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical z along world x
   std::vector<PixelsOnTarget> rows;
+  IdealRangeImage image;
   for (double fov : fovs_deg) {
     const std::size_t camera =
         renderer->add_camera(pinhole_from_fov(pixels, pixels, fov * kPi / 180.0));
@@ -43,7 +44,6 @@ std::vector<PixelsOnTarget> pixels_on_target(const std::vector<double>& fovs_deg
       X_WD.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
       X_WD.translation() = Eigen::Vector3d(r + 0.005, 0, 0);  // front face at r
       renderer->set_object_pose(disc, X_WD);
-      IdealRangeImage image;
       renderer->render(camera, X_WS, image);
       PixelsOnTarget row;
       row.range_m = r;
