@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "apps/cli_commands.h"
+#include "apps/report_command.h"
+#include "apps/sweep_commands.h"
 #include "engine/input_error.h"
 #include "engine/recorder.h"
 
@@ -53,6 +55,34 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 170.0));
 
+  vtr::SweepCommand sweep;
+  CLI::App* sweep_app = app.add_subcommand(
+      "sweep", "Run every point of a parameter sweep (resumes by default)");
+  sweep_app->add_option("sweep_file", sweep.sweep_file, "Sweep YAML file")->required();
+  sweep_app->add_option("--out", sweep.out_dir, "Sweep directory (default: sweeps/NAME)");
+  sweep_app->add_option("--jobs,-j", sweep.jobs, "Runs in parallel (processes)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sweep_app->add_option("--shard", sweep.shard, "Run only shard I of N, e.g. --shard 2/8");
+
+  std::string collect_dir;
+  std::vector<std::string> collect_from;
+  CLI::App* collect_app = app.add_subcommand(
+      "collect", "Merge shard directories into a sweep directory and rebuild results.csv");
+  collect_app->add_option("sweep_dir", collect_dir, "Sweep directory")->required();
+  collect_app->add_option("shard_dirs", collect_from,
+                          "Other directories holding shards of the same sweep");
+
+  vtr::ReportCommand report;
+  CLI::App* report_app = app.add_subcommand(
+      "report", "Write an offline HTML report with figures for a run or a sweep directory");
+  report_app->add_option("dir", report.dir, "Run or sweep directory")->required();
+  report_app->add_option("--axes", report.axes, "Sweep heat-map axes X,Y (default: first two)");
+  report_app->add_option("--success", report.success,
+                         "COLUMN=VALUE marking a successful run (default: outcome=captured)");
+  report_app->add_option("--metric", report.metric,
+                         "Error metric against each parameter (default: center_error_px_mean)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +94,9 @@ int main(int argc, char** argv) {
     if (*run_app) return vtr::run_command(run, g_stop_requested);
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);
     if (*scenarios_app) return vtr::scenarios_command();
+    if (*sweep_app) return vtr::sweep_command(sweep, g_stop_requested);
+    if (*report_app) return vtr::report_command(report);
+    if (*collect_app) return vtr::collect_command(collect_dir, collect_from);
     if (*pixels_app) return vtr::pixels_on_target_command(pixels);
   } catch (const vtr::InputError& e) {
     std::cerr << "vtr: error: " << e.what() << std::endl;

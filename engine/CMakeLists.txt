@@ -15,6 +15,7 @@ vtr_library(vtr_engine
   atomic_file.cc
   collision_shape.cc
   config_node.cc
+  csv_table.cc
   did_you_mean.cc
   entity_loader.cc
   input_error.cc
@@ -38,6 +39,8 @@ vtr_library(vtr_engine
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
 add_subdirectory(render)
 add_subdirectory(plot)
+add_subdirectory(sweep)
+add_subdirectory(report)
 target_link_libraries(vtr_engine
   PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

@@ -22,7 +22,10 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   }
   if (!(x_min <= x_max)) throw std::runtime_error(path + ": nothing to plot");
   if (x_max == x_min) x_max = x_min + 1;
-  y_min = std::min(y_min, 0.0);
+  const double x_pad = 0.03 * (x_max - x_min);
+  x_min -= x_pad, x_max += x_pad;
+  if (plot.y_from_zero) y_min = std::min(y_min, 0.0);
+  if (!plot.y_from_zero && y_max > y_min) y_min -= 0.04 * (y_max - y_min);
   y_max = y_max > y_min ? y_min + 1.08 * (y_max - y_min) : y_min + 1;
   const std::string partial = path + ".partial";
   plsdev(ext == ".png" ? "pngcairo" : "svgcairo");
@@ -33,7 +36,7 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   plinit();
   plscol0(15, 0, 0, 0);
   plcol0(15);
-  plenv(x_min, x_max, y_min, y_max, 0, 2);  // axes with a grid
+  plenv(x_min, x_max, y_min, y_max, plot.equal_axes ? 1 : 0, 2);  // axes with a grid
   pllab(plot.x_label.c_str(), plot.y_label.c_str(), plot.title.c_str());
   std::vector<PLINT> opts, colours, line_styles, marker_colours;
   std::vector<PLFLT> widths, marker_scales;
@@ -66,7 +69,8 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   PLFLT legend_w = 0, legend_h = 0;
   const auto count = static_cast<PLINT>(plot.series.size());
   pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 15, 1, 0,
+           PL_POSITION_RIGHT | (plot.legend_bottom ? PL_POSITION_BOTTOM : PL_POSITION_TOP) |
+               PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 15, 1, 0,
            0, count, opts.data(), 1.0, 1.0, 2.0, 1.0, colours.data(), texts.data(), nullptr,
            nullptr, nullptr, nullptr, colours.data(), line_styles.data(), widths.data(),
            marker_colours.data(), marker_scales.data(), marker_counts.data(), symbols.data());

@@ -22,6 +22,9 @@ struct LinePlot {
   std::string x_label;  ///< with unit, e.g. "range (m)"
   std::string y_label;
   std::vector<PlotSeries> series;
+  bool equal_axes = false;  ///< one metre on x is as long as one on y (maps, trajectories)
+  bool y_from_zero = true;  ///< the y range includes 0
+  bool legend_bottom = false;  ///< legend in the lower right corner instead of the upper right
 };
 
 /// Writes the plot to `path` (".png" or ".svg"), atomically. Throws std::runtime_error when

@@ -1,0 +1,206 @@
+#include "engine/report/run_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/atomic_file.h"
+#include "engine/csv_table.h"
+#include "engine/number_format.h"
+#include "engine/plot/line_plot.h"
+#include "engine/report/html_report.h"
+
+namespace vtr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::array<std::array<int, 3>, 6> kColours = {
+    {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {0, 0, 0}}};
+
+// Writes NAME.png and NAME.svg under DIR; returns the PNG path.
+std::string plot_both(const LinePlot& plot, const std::string& dir, const std::string& name) {
+  write_line_plot(plot, dir + "/" + name + ".svg");
+  write_line_plot(plot, dir + "/" + name + ".png");
+  return dir + "/" + name + ".png";
+}
+
+// The first recorded part of every entity in truth.csv ("robot/base", "drogue/rings").
+std::vector<std::string> entity_roots(const CsvTable& truth) {
+  std::vector<std::string> roots, entities;
+  for (const std::string& column : truth.header) {
+    const std::size_t dot = column.rfind(".x_m");
+    if (dot == std::string::npos || dot + 4 != column.size()) continue;
+    const std::string body = column.substr(0, dot);
+    const std::string entity = body.substr(0, body.find('/'));
+    if (std::find(entities.begin(), entities.end(), entity) != entities.end()) continue;
+    entities.push_back(entity);
+    roots.push_back(body);
+  }
+  return roots;
+}
+
+std::vector<double> every(const std::vector<double>& v, std::size_t stride) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); i += stride) out.push_back(v[i]);
+  return out;
+}
+
+void trajectory_figures(const CsvTable& truth, const std::string& fig_dir, HtmlReport& report) {
+  const std::vector<std::string> roots = entity_roots(truth);
+  if (roots.empty()) return;
+  const std::size_t stride = std::max<std::size_t>(1, truth.rows.size() / 2000);
+  // Side view along the line from the first entity's start to the last one's.
+  const std::vector<double> x0 = truth.numbers(roots.front() + ".x_m"),
+                            y0 = truth.numbers(roots.front() + ".y_m"),
+                            x1 = truth.numbers(roots.back() + ".x_m"),
+                            y1 = truth.numbers(roots.back() + ".y_m");
+  double ux = 1.0, uy = 0.0;
+  if (!x0.empty() && std::hypot(x1[0] - x0[0], y1[0] - y0[0]) > 1e-6) {
+    const double d = std::hypot(x1[0] - x0[0], y1[0] - y0[0]);
+    ux = (x1[0] - x0[0]) / d, uy = (y1[0] - y0[0]) / d;
+  }
+  LinePlot top{"Trajectories, top view", "x (m, world)", "y (m, world)", {}, true, false, true};
+  LinePlot side{"Trajectories, side view", "along-track (m, from the first entity's start)",
+                "z (m, world)", {}, false, false};
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    const std::vector<double> x = every(truth.numbers(roots[k] + ".x_m"), stride),
+                              y = every(truth.numbers(roots[k] + ".y_m"), stride),
+                              z = every(truth.numbers(roots[k] + ".z_m"), stride);
+    std::vector<double> along(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      along[i] = (x[i] - x0[0]) * ux + (y[i] - y0[0]) * uy;
+    const auto& rgb = kColours[k % kColours.size()];
+    top.series.push_back({roots[k], x, y, rgb, false});
+    side.series.push_back({roots[k], along, z, rgb, false});
+  }
+  report.heading("Trajectories");
+  report.figure(plot_both(top, fig_dir, "trajectories_top"),
+                "Top view of each entity's root body (truth.csv)", "report/trajectories_top.svg");
+  report.figure(plot_both(side, fig_dir, "trajectories_side"),
+                "Side view along the line between the entities' start points",
+                "report/trajectories_side.svg");
+}
+
+void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlReport& report) {
+  const std::vector<double> t = est.numbers("t_s"), valid = est.numbers("valid"),
+                            range = est.numbers("true_range_m");
+  report.heading("Perception");
+  if (est.has("centre_error_px")) {
+    const std::vector<double> px = est.numbers("centre_error_px"),
+                              metres = est.numbers("centre_error_m");
+    LinePlot plot{"Drogue centre error against range", "true range (m)", "centre error (px)",
+                  {{"centre error (px)", range, px, kColours[0], true}}};
+    report.figure(plot_both(plot, fig_dir, "centre_error_vs_range"),
+                  "Centre error in pixels against the true range, one marker per detection",
+                  "report/centre_error_vs_range.svg");
+    LinePlot m{"Drogue centre error against range (metres)", "true range (m)",
+               "centre error (m)", {{"lateral centre error (m)", range, metres, kColours[2], true}}};
+    report.figure(plot_both(m, fig_dir, "centre_error_m_vs_range"),
+                  "Centre error in metres (estimated 3-D centre against truth)",
+                  "report/centre_error_m_vs_range.svg");
+  }
+  if (est.has("range_error_m")) {
+    LinePlot plot{"Range error against range", "true range (m)", "range error (m)",
+                  {{"estimated - true range (m)", range, est.numbers("range_error_m"),
+                    kColours[1], true}},
+                  false, false};
+    report.figure(plot_both(plot, fig_dir, "range_error_vs_range"),
+                  "Signed range error of the estimate against the true range",
+                  "report/range_error_vs_range.svg");
+  }
+  if (est.has("pixels_passed")) {
+    std::vector<double> missed_t, missed_y;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (!(valid[i] > 0.5)) missed_t.push_back(t[i]), missed_y.push_back(0.0);
+    LinePlot plot{"Detections over time", "time (s)", "pixels",
+                  {{"pixels above threshold", t, est.numbers("pixels_passed"), kColours[0], false}}};
+    if (est.has("inliers"))
+      plot.series.push_back({"circle-fit inliers", t, est.numbers("inliers"), kColours[2], false});
+    if (!missed_t.empty())
+      plot.series.push_back({"no detection", missed_t, missed_y, kColours[1], true});
+    std::size_t detected = 0;
+    for (double v : valid) detected += v > 0.5;
+    report.figure(plot_both(plot, fig_dir, "detections"),
+                  "Pixels passing the threshold and fit inliers per frame; " +
+                      std::to_string(detected) + " of " + std::to_string(valid.size()) +
+                      " frames gave an estimate",
+                  "report/detections.svg");
+  }
+}
+
+void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
+  std::vector<std::string> overlays;
+  std::error_code ec;
+  if (fs::is_directory(run_dir + "/frames", ec)) {
+    for (const auto& entry : fs::recursive_directory_iterator(run_dir + "/frames", ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 12 && name.substr(name.size() - 12) == "_overlay.png")
+        overlays.push_back(entry.path().string());
+    }
+  }
+  std::sort(overlays.begin(), overlays.end());
+  report.heading("LiDAR frames");
+  if (overlays.empty()) {
+    report.paragraph(
+        "No overlay frames in this run: record the sensor (record: true, record_every: K) and "
+        "set record.overlay: true in the scenario to see them here.");
+    return;
+  }
+  std::vector<std::string> chosen, captions;
+  const std::size_t n = std::min<std::size_t>(overlays.size(), static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = n == 1 ? 0 : k * (overlays.size() - 1) / (n - 1);
+    chosen.push_back(overlays[i]);
+    captions.push_back(fs::path(overlays[i]).filename().string());
+  }
+  report.paragraph("Intensity with the pixels that passed the threshold, the fitted circle and "
+                   "the estimated centre (seed 000 Fig. 14 and 17), " +
+                   std::to_string(n) + " of " + std::to_string(overlays.size()) +
+                   " recorded frames.");
+  report.image_strip(chosen, captions);
+}
+
+}  // namespace
+
+std::string write_run_report(const std::string& run_dir, const RunReportOptions& options) {
+  std::ifstream in(run_dir + "/summary.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json summary = nlohmann::json::parse(text.str(), nullptr, false);
+  if (!in || summary.is_discarded())
+    throw std::runtime_error(run_dir + ": not a finished run directory (no summary.json)");
+  const std::string fig_dir = run_dir + "/report";
+  fs::create_directories(fig_dir);
+  HtmlReport report("vtr run report: " + summary.value("scenario", std::string("?")) + ", seed " +
+                    std::to_string(summary.value("seed", 0)));
+  report.paragraph(summary.value("description", std::string()));
+  CsvTable facts;
+  facts.header = {"quantity", "value"};
+  for (const char* key : {"outcome", "message", "sim_time_s", "steps", "wall_time_s"})
+    if (summary.contains(key))
+      facts.rows.push_back({key, summary[key].is_string() ? summary[key].get<std::string>()
+                                                          : summary[key].dump()});
+  for (auto it = summary["metrics"].begin(); it != summary["metrics"].end(); ++it)
+    facts.rows.push_back({"metrics." + it.key(), it.value().is_string()
+                                                     ? it.value().get<std::string>()
+                                                     : it.value().dump()});
+  report.heading("Summary");
+  report.table(facts, false);
+  if (fs::exists(run_dir + "/truth.csv"))
+    trajectory_figures(read_csv_file(run_dir + "/truth.csv"), fig_dir, report);
+  if (fs::exists(run_dir + "/estimates.csv"))
+    estimate_figures(read_csv_file(run_dir + "/estimates.csv"), fig_dir, report);
+  overlay_strip(run_dir, options.strip_frames, report);
+  const std::string path = run_dir + "/report.html";
+  write_file_atomic(path, report.html());
+  return path;
+}
+
+}  // namespace vtr

@@ -1,0 +1,110 @@
+#include "engine/sweep/sweep_spec.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace vtr {
+namespace {
+
+std::vector<std::string> parse_set(const ConfigNode& node) {
+  std::vector<std::string> set;
+  if (node.is_null()) return set;
+  if (node.yaml().IsSequence()) {
+    for (const ConfigNode& item : node.items()) {
+      const std::string text = item.as_string();
+      if (text.find('=') == std::string::npos) item.fail("expected PATH=VALUE");
+      set.push_back(text);
+    }
+    return set;
+  }
+  node.expect_map();
+  for (const auto& [path, value] : node.entries()) set.push_back(path + "=" + yaml_text(value.yaml()));
+  return set;
+}
+
+std::vector<std::uint64_t> parse_seeds(const ConfigNode& node) {
+  std::vector<std::uint64_t> seeds;
+  if (node.is_null()) return seeds;
+  if (node.yaml().IsScalar()) {
+    const std::int64_t count = node.as_integer();
+    if (count < 1 || count > 1000000) node.fail("a seed count is between 1 and 1000000");
+    for (std::int64_t s = 1; s <= count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+    return seeds;
+  }
+  if (!node.yaml().IsSequence() || node.yaml().size() == 0)
+    node.fail("expected a seed count (5) or a non-empty list of seeds ([1, 2, 3])");
+  std::set<std::uint64_t> seen;
+  for (const ConfigNode& item : node.items()) {
+    const std::uint64_t seed = item.as_seed();
+    if (!seen.insert(seed).second) item.fail("seed " + std::to_string(seed) + " is listed twice");
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+}  // namespace
+
+SweepSpec load_sweep_text(const std::string& text, const std::string& file_label,
+                          const std::string& base_dir) {
+  auto document = std::make_shared<ConfigDocument>();
+  document->file = file_label;
+  const ConfigNode root(parse_yaml_text(text, file_label), "", document);
+  root.expect_map();
+  SweepSpec spec;
+  spec.file = file_label;
+  spec.name = root.require<std::string>("name");
+  root.check(!spec.name.empty() && spec.name.find('/') == std::string::npos, "name",
+             "must be a non-empty name without '/'");
+  const ConfigNode scenario = root.child("scenario");
+  spec.scenario = scenario.as_string();
+  const std::filesystem::path scenario_path = std::filesystem::path(base_dir) / spec.scenario;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(scenario_path, ec))
+    scenario.fail("scenario file not found: " + scenario_path.lexically_normal().string() +
+                  " (the path is relative to the sweep file)");
+  spec.scenario_path = std::filesystem::absolute(scenario_path).lexically_normal().string();
+  spec.set = parse_set(root.child_or_null("set"));
+  if (root.has("grid")) spec.grid = parse_grid_axes(root.child("grid"));
+  if (root.has("random")) {
+    const ConfigNode random = root.child("random");
+    random.expect_map();
+    const std::int64_t samples = random.require<std::int64_t>("samples");
+    random.check(samples >= 1 && samples <= 1000000, "samples", "must be between 1 and 1000000");
+    spec.random_samples = static_cast<std::uint64_t>(samples);
+    spec.random_seed = random.get<std::uint64_t>("seed", spec.random_seed);
+    spec.random_axes = parse_random_axes(random.child("axes"));
+    random.check(!spec.random_axes.empty(), "axes", "needs at least one axis");
+    random.reject_unknown_keys();
+  }
+  spec.seeds = parse_seeds(root.child_or_null("seeds"));
+  root.reject_unknown_keys();
+  std::set<std::string> paths;
+  for (const GridAxis& axis : spec.grid) paths.insert(axis.path);
+  for (const RandomAxis& axis : spec.random_axes) {
+    if (!paths.insert(axis.path).second)
+      throw InputError(axis.location, "random.axes." + axis.path,
+                       "this path is also a grid axis; vary it on one axis only");
+  }
+  return spec;
+}
+
+SweepSpec load_sweep_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    SourceLocation loc;
+    loc.file = path;
+    throw InputError(loc, "",
+                     std::filesystem::exists(path, ec) ? "cannot read the sweep file"
+                                                       : "sweep file not found");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string base_dir =
+      std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
+  return load_sweep_text(buffer.str(), path, base_dir);
+}
+
+}  // namespace vtr
