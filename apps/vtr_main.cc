@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/cli_commands.h"
+#include "apps/dataset_command.h"
 #include "apps/report_command.h"
 #include "apps/sweep_commands.h"
 #include "engine/input_error.h"
@@ -83,6 +84,29 @@ int main(int argc, char** argv) {
   report_app->add_option("--metric", report.metric,
                          "Error metric against each parameter (default: center_error_px_mean)");
 
+  vtr::DatasetCommand dataset;
+  CLI::App* dataset_app = app.add_subcommand(
+      "dataset", "Write labelled synthetic sensor frames (npy, PCD, labels, card, splits)");
+  dataset_app->add_option("scenario", dataset.scenario, "Scenario YAML file or shipped name")
+      ->required();
+  dataset_app->add_option("--out", dataset.out_dir, "Dataset directory (new or empty)")
+      ->required();
+  dataset_app->add_option("--frames", dataset.frames, "Samples to write")->capture_default_str();
+  dataset_app->add_option("--every", dataset.every, "Keep every K-th sensor frame")
+      ->capture_default_str();
+  dataset_app->add_option("--seed", dataset.seed, "Root seed (episode e runs with seed + e)");
+  dataset_app->add_option("--set", dataset.set, "Override a value (repeatable)");
+  dataset_app->add_option("--randomize", dataset.randomize_file,
+                          "YAML file with `axes:` (sweep syntax) drawn anew for every episode");
+  dataset_app->add_option("--frames-per-episode", dataset.per_episode,
+                          "Samples per episode (default: 1 with --randomize, else the whole run)");
+  dataset_app->add_option("--sensor", dataset.sensor, "Flash-LiDAR sensor (default: the first)");
+  dataset_app->add_option("--format", dataset.format, "Writer format")->capture_default_str();
+  dataset_app->add_option("--split", dataset.split, "Train,val,test fractions")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -95,6 +119,11 @@ int main(int argc, char** argv) {
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);
     if (*scenarios_app) return vtr::scenarios_command();
     if (*sweep_app) return vtr::sweep_command(sweep, g_stop_requested);
+    if (*dataset_app) {
+      std::string line = "vtr";
+      for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+      return vtr::dataset_command(dataset, line, g_stop_requested);
+    }
     if (*report_app) return vtr::report_command(report);
     if (*collect_app) return vtr::collect_command(collect_dir, collect_from);
     if (*pixels_app) return vtr::pixels_on_target_command(pixels);

@@ -12,6 +12,7 @@ add_custom_command(
   VERBATIM)
 
 vtr_library(vtr_engine
+  array_io.cc
   atomic_file.cc
   collision_shape.cc
   config_node.cc
@@ -35,12 +36,14 @@ vtr_library(vtr_engine
   spawn.cc
   world.cc
   world_render_scene.cc
+  yaml_json.cc
   ${embedded})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
 add_subdirectory(render)
 add_subdirectory(plot)
 add_subdirectory(sweep)
 add_subdirectory(report)
+add_subdirectory(dataset)
 target_link_libraries(vtr_engine
   PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

@@ -53,6 +53,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& settings,
       if (current.IsSequence()) {
         YAML::Node found;
         bool have_item = false;
+        std::size_t found_index = 0;
         std::vector<std::string> names;
         for (std::size_t k = 0; k < current.size(); ++k) {
           YAML::Node item = current[k];
@@ -62,12 +63,19 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& settings,
               (is_index(part) && std::stoul(part) == k)) {
             found.reset(item);
             have_item = true;
+            found_index = k;
             break;
           }
         }
         if (!have_item) {
           throw InputError(loc, walked,
                            "no list item named '" + part + "'" + did_you_mean(part, names));
+        }
+        if (last && is_index(part) && !found.IsMap() && !found.IsSequence()) {
+          // One number of a vector ("pose.xyz_m.2=1.5"): the whole vector now comes from --set.
+          current[found_index] = value;
+          document.origins[walked.substr(0, walked.rfind('.'))] = loc.origin;
+          break;
         }
         if (last) {
           throw InputError(loc, walked, "cannot replace a whole list item; set its keys instead");

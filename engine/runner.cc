@@ -119,11 +119,16 @@ class SensorSet {
 class PipelineSet {
  public:
   PipelineSet(const Scenario& scenario, const Extensions& extensions, World& world,
-              const std::string& run_dir, SensorSet& sensors)
-      : runtime_{scenario, run_dir, [&sensors](const std::string& n) { return sensors.find(n); }} {
+              const RunOptions& options, SensorSet& sensors)
+      : runtime_{scenario, options.run_dir,
+                 [&sensors](const std::string& n) { return sensors.find(n); }} {
     for (const PipelineSpec& spec : scenario.pipelines) {
       pipelines_.push_back(
           extensions.pipelines.find(spec.type)->create_pipeline(spec, world, runtime_));
+    }
+    if (options.extra_pipelines) {
+      for (auto& extra : options.extra_pipelines(world, runtime_))
+        pipelines_.push_back(std::move(extra));
     }
   }
 
@@ -131,9 +136,12 @@ class PipelineSet {
     for (auto& pipeline : pipelines_) pipeline->after_step(world);
   }
 
-  // True when there are pipelines and every one has finished its task.
+  // True when there are pipelines and every one has finished its task, or when one that ends
+  // the run by itself has finished.
   bool all_finished() const {
     if (pipelines_.empty()) return false;
+    for (const auto& pipeline : pipelines_)
+      if (pipeline->ends_run() && pipeline->finished()) return true;
     for (const auto& pipeline : pipelines_)
       if (!pipeline->finished()) return false;
     return true;
@@ -187,7 +195,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
     sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options.run_dir);
     SensorSet& sensors = *sensor_set;
     pipeline_set =
-        std::make_unique<PipelineSet>(scenario, extensions, world, options.run_dir, sensors);
+        std::make_unique<PipelineSet>(scenario, extensions, world, options, sensors);
     PipelineSet& pipelines = *pipeline_set;
     check_world_health(world, scenario.world);
     recorder.record_truth(world);

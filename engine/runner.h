@@ -8,6 +8,7 @@
 #include "engine/extensions.h"
 #include "engine/recorder.h"
 #include "engine/scenario.h"
+#include "engine/sim_pipeline.h"
 #include "engine/world.h"
 
 namespace vtr {
@@ -17,6 +18,9 @@ struct RunOptions {
   std::string run_dir;                      ///< created if missing; must not hold a finished run
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to end the run early
   std::function<void(std::int64_t step, std::int64_t total)> progress;  ///< optional, every ~1 %
+  /// Optional: pipelines added by the caller (not the scenario), stepped after the scenario's.
+  std::function<std::vector<std::unique_ptr<SimPipeline>>(World&, const PipelineRuntime&)>
+      extra_pipelines;
 };
 
 /// Runs the scenario to its end, to a runtime failure (outcome "error") or to a stop request

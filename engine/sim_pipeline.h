@@ -23,6 +23,9 @@ class SimPipeline {
   virtual void after_step(World& world) = 0;
   /// True when the pipeline's task is over and the run may end before duration_s.
   virtual bool finished() const = 0;
+  /// True when this pipeline's finishing ends the run by itself, whatever the others are doing
+  /// (e.g. a dataset capture that has its frames). Default: the run ends when all have finished.
+  virtual bool ends_run() const { return false; }
   /// Completes the pipeline's files. Returns metrics for summary.json "metrics". Called once,
   /// also after a failed run.
   virtual nlohmann::json finish(const World& world) = 0;

@@ -15,6 +15,7 @@ namespace vtr {
 namespace {
 
 constexpr double kAuthoredDiameterM = 0.6858;  // the size the assets are authored at
+constexpr double kBandWidthM = 0.1016;         // the canopy ring's 4 in band, as authored
 
 YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   Ma3DrogueParams p;
@@ -65,8 +66,9 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   add_part(world, entity, "canopy", "ma3_canopy.gltf", scale, p.canopy_material, motion, scenario);
   add_part(world, entity, "centre_body", "ma3_centre_body.gltf", scale, p.centre_body_material,
            motion, scenario);
-  world.set_port(entity.name,
-                 std::make_shared<DrogueTarget>(DrogueTarget{ring, 0.5 * p.outer_diameter_m}));
+  const double r_out = 0.5 * p.outer_diameter_m;
+  world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{
+                                  ring, r_out, {{r_out, r_out - kBandWidthM * scale, 0.0}}}));
 }
 
 }  // namespace

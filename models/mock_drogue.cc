@@ -130,7 +130,13 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const std::size_t rings_body =
       add_scripted_part(world, entity.name + "/rings", world.own_shape(std::move(rings)),
                         rings_mesh, p.tape_material, entity, motion, scenario);
-  world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{rings_body, r_out}));
+  const double r_centre_body = 0.5 * p.inner_ring_diameter_m;
+  world.set_port(entity.name,
+                 std::make_shared<DrogueTarget>(DrogueTarget{
+                     rings_body,
+                     r_out,
+                     {{r_out, r_out - p.tape_width_m, 0.0},
+                      {r_centre_body, r_centre_body - p.tape_width_m, p.centre_body_offset_m}}}));
   add_scripted_part(world, entity.name + "/rods", world.own_shape(std::move(rods)), rods_mesh,
                     p.rod_material, entity, motion, scenario);
 }

@@ -11,7 +11,7 @@
 #include "engine/scenario_writer.h"
 #include "models/drogue_target.h"
 #include "models/ground_robot.h"
-#include "perception/lens_distortion.h"
+#include "perception/pixel_projection.h"
 #include "pipelines/drogue_overlay.h"
 #include "sensors/flash_lidar_sensor.h"
 
@@ -239,12 +239,7 @@ class DrogueGroundTest final : public SimPipeline {
 
     // Truth: the canopy centre in the optical frame, projected with the frame's own model.
     const Eigen::Vector3d p_S = X_WS.inverse() * X_WD.translation();
-    Eigen::Vector2d uv(NAN, NAN);
-    if (p_S.z() > 0) {
-      const Eigen::Vector2d xd =
-          distort(p_S.head<2>() / p_S.z(), {frame.distortion[0], frame.distortion[1]});
-      uv = Eigen::Vector2d(frame.K[0] * xd.x() + frame.K[2], frame.K[4] * xd.y() + frame.K[5]);
-    }
+    const Eigen::Vector2d uv = project_to_pixel(frame, p_S);
     double err_px = NAN, err_m = NAN, err_range = NAN;
     if (perceiving) {
       ++perceived_;

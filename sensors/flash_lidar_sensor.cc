@@ -7,30 +7,12 @@
 #include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/rotation.h"
+#include "engine/yaml_json.h"
 #include "perception/lidar_point_cloud.h"
 #include "sensors/lidar_frame_io.h"
 
 namespace vtr {
 namespace {
-
-nlohmann::json yaml_to_json(const YAML::Node& node) {
-  if (node.IsMap()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (auto it = node.begin(); it != node.end(); ++it)
-      j[it->first.Scalar()] = yaml_to_json(it->second);
-    return j;
-  }
-  if (node.IsSequence()) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& item : node) j.push_back(yaml_to_json(item));
-    return j;
-  }
-  const std::string& s = node.Scalar();
-  if (s == "true" || s == "false") return s == "true";
-  double value = 0.0;
-  if (YAML::convert<double>::decode(node, value)) return value;
-  return s;
-}
 
 std::string frame_stem(std::uint64_t seq) {
   char buffer[32];

@@ -1,4 +1,5 @@
-// Files of a recorded flash-LiDAR frame: NumPy .npy, PNG previews and binary PCD point clouds.
+// Files of a recorded flash-LiDAR frame: the images behind the .npy files and PNG previews
+// (the .npy and PCD codecs are engine/array_io.h).
 #pragma once
 
 #include <string>
@@ -6,21 +7,16 @@
 
 #include <Eigen/Core>
 
+#include "engine/array_io.h"
 #include "sensors/frames.h"
 
 namespace vtr {
 
-/// NumPy .npy (format 1.0) bytes of a row-major float32 array of shape (rows, cols).
 /// PNG file bytes of an 8-bit RGB image (row-major, 3 bytes per pixel).
 std::string png_bytes(const std::vector<unsigned char>& rgb, int width, int height);
 
 /// Jet-like colour of a normalised range s in [0, 1] (near = red, far = blue) into rgb[0..2].
 void range_colour(double s, unsigned char* rgb);
-
-std::string npy_float32_bytes(const std::vector<float>& values, int rows, int cols);
-
-/// Parses .npy bytes written by npy_float32_bytes; returns false on anything else.
-bool parse_npy_float32(const std::string& bytes, std::vector<float>& values, int& rows, int& cols);
 
 /// Range as float32 with NaN where there is no return (what *_range.npy holds).
 std::vector<float> lidar_range_image(const FlashLidarFrame& frame);
@@ -32,9 +28,5 @@ std::vector<float> lidar_intensity_image(const FlashLidarFrame& frame);
 std::string lidar_range_png(const FlashLidarFrame& frame, double max_range_m);
 /// PNG bytes of the intensity, grey 0..4095 counts; black = no return.
 std::string lidar_intensity_png(const FlashLidarFrame& frame);
-
-/// Binary PCD (v0.7) bytes of points (sensor optical frame, metres) with an intensity field.
-std::string pcd_binary_bytes(const std::vector<Eigen::Vector3d>& points,
-                             const std::vector<float>& intensity);
 
 }  // namespace vtr

@@ -1,0 +1,202 @@
+#include "apps/dataset_command.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/scenario_source.h"
+#include "engine/atomic_file.h"
+#include "engine/dataset/dataset_card.h"
+#include "engine/input_error.h"
+#include "engine/runner.h"
+#include "engine/sweep/progress_meter.h"
+#include "engine/yaml_json.h"
+#include "pipelines/dataset_capture.h"
+
+namespace vtr {
+namespace {
+
+[[noreturn]] void bad_option(const std::string& key, const std::string& message) {
+  SourceLocation loc;
+  loc.file = "<command line>";
+  throw InputError(loc, key, message);
+}
+
+std::vector<RandomAxis> load_randomization(const std::string& path) {
+  if (path.empty()) return {};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SourceLocation loc;
+    loc.file = path;
+    throw InputError(loc, "", "randomisation file not found");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  auto document = std::make_shared<ConfigDocument>();
+  document->file = path;
+  const ConfigNode root(parse_yaml_text(text.str(), path), "", document);
+  root.expect_map();
+  std::vector<RandomAxis> axes = parse_random_axes(root.child("axes"));
+  root.check(!axes.empty(), "axes", "needs at least one axis");
+  root.reject_unknown_keys();
+  return axes;
+}
+
+std::string episode_dir(const std::string& root, std::uint64_t episode) {
+  char name[32];
+  std::snprintf(name, sizeof name, "episodes/%04llu", static_cast<unsigned long long>(episode));
+  return root + "/" + name;
+}
+
+}  // namespace
+
+int dataset_command(const DatasetCommand& c, const std::string& command_line,
+                    const std::atomic<bool>& stop) {
+  namespace fs = std::filesystem;
+  if (c.frames == 0) bad_option("--frames", "must be at least 1");
+  if (c.every == 0) bad_option("--every", "must be at least 1");
+  if (c.split.size() != 3 || std::abs(c.split[0] + c.split[1] + c.split[2] - 1.0) > 1e-9 ||
+      c.split[0] < 0 || c.split[1] < 0 || c.split[2] < 0)
+    bad_option("--split", "expected three fractions train,val,test that sum to 1");
+  std::error_code ec;
+  if (fs::exists(c.out_dir, ec) && !fs::is_empty(c.out_dir, ec))
+    bad_option("--out", c.out_dir + " is not empty; give a new directory for the dataset");
+  const std::vector<RandomAxis> axes = load_randomization(c.randomize_file);
+  const Extensions extensions = builtin_extensions();
+  ScenarioOverrides base_overrides;
+  base_overrides.set = c.set;
+  base_overrides.seed = c.seed;
+  const Scenario base = load_named_scenario(c.scenario, base_overrides, extensions);
+  std::string sensor = c.sensor;
+  const SensorSpec* sensor_spec = nullptr;
+  for (const SensorSpec& s : base.sensors)
+    if (s.type == "flash_lidar" && (sensor.empty() || s.name == sensor)) {
+      sensor_spec = &s;
+      break;
+    }
+  if (sensor_spec == nullptr)
+    bad_option("--sensor", sensor.empty() ? "the scenario has no flash_lidar sensor"
+                                          : "the scenario has no flash_lidar sensor named '" +
+                                                sensor + "'");
+  sensor = sensor_spec->name;
+  const std::unique_ptr<DatasetWriter> writer = [&]() {
+    try {
+      return make_dataset_writer(c.format);
+    } catch (const std::invalid_argument& e) {
+      bad_option("--format", std::string(e.what()) + "; known: native");
+    }
+  }();
+  const std::uint64_t per_episode = c.per_episode ? *c.per_episode : (axes.empty() ? 0 : 1);
+
+  fs::create_directories(c.out_dir);
+  DatasetInfo info;
+  info.dir = c.out_dir;
+  info.scenario = base.name;
+  info.scenario_file = c.scenario.empty() ? "(default scenario)" : c.scenario;
+  info.seed = base.seed;
+  info.sensor = {{"sensor", sensor}, {"type", "flash_lidar"}, {"params", yaml_to_json(sensor_spec->params)}};
+  for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
+  writer->begin(info);
+
+  ProgressMeter meter(std::cerr, "frames", c.frames, isatty(STDERR_FILENO) != 0);
+  std::uint64_t written = 0, episode = 0;
+  std::vector<std::uint64_t> episode_of_sample;
+  bool interrupted = false, failed = false;
+  nlohmann::json objects = nlohmann::json::object();
+  while (written < c.frames) {
+    ScenarioOverrides overrides;
+    overrides.set = c.set;
+    overrides.seed = base.seed + episode;
+    std::vector<std::pair<std::string, std::string>> drawn;
+    for (const RandomAxis& axis : axes) {
+      drawn.emplace_back(axis.path, sample_axis(axis, base.seed, episode, "dataset/random"));
+      overrides.set.push_back(axis.path + "=" + drawn.back().second);
+    }
+    const Scenario scenario = load_named_scenario(c.scenario, overrides, extensions);
+    DatasetCaptureConfig capture;
+    capture.sensor = sensor;
+    capture.every = c.every;
+    capture.max_samples = per_episode == 0 ? c.frames - written
+                                           : std::min(per_episode, c.frames - written);
+    capture.first_index = written;
+    capture.episode = episode;
+    capture.seed = scenario.seed;
+    capture.randomised = drawn;
+    capture.writer = writer.get();
+    std::uint64_t captured = 0;
+    capture.on_sample = [&](const DatasetSample&) {
+      ++captured;
+      meter.update(written + captured);
+    };
+    RunOptions options;
+    options.run_dir = episode_dir(c.out_dir, episode);
+    options.stop = &stop;
+    options.extra_pipelines = [&](World& world, const PipelineRuntime& runtime) {
+      if (episode == 0) {
+        for (std::size_t b = 0; b < world.body_count(); ++b) {
+          const std::string& body = world.body_name(b);
+          const std::string entity = body.substr(0, body.find('/'));
+          std::string category;
+          for (const EntitySpec& e : scenario.entities)
+            if (e.name == entity) category = e.model.empty() ? "shape" : e.model;
+          objects[std::to_string(b + 1)] = {{"body", body}, {"entity", entity}, {"category", category}};
+        }
+      }
+      std::vector<std::unique_ptr<SimPipeline>> extra;
+      extra.push_back(make_dataset_capture(capture, runtime));
+      return extra;
+    };
+    const RunSummary summary = run_scenario(scenario, extensions, options);
+    for (std::uint64_t i = 0; i < captured; ++i) episode_of_sample.push_back(episode);
+    written += captured;
+    ++episode;
+    if (summary.outcome == "interrupted") {
+      interrupted = true;
+      break;
+    }
+    if (summary.outcome == "error" || captured == 0) {
+      std::cerr << "vtr dataset: episode " << episode - 1 << " "
+                << (captured == 0 ? "produced no frames" : "failed") << ": " << summary.message
+                << "\n";
+      failed = true;
+      break;
+    }
+  }
+  meter.finish();
+  writer->finish();
+  info.objects = objects;
+
+  // Splits: by episode when there are enough of them, else by sample; contiguous blocks.
+  const bool by_episode = episode >= 10;
+  const std::vector<std::string> unit_split =
+      contiguous_splits(by_episode ? episode : written, c.split);
+  std::string splits = "sample,split\n";
+  for (std::uint64_t i = 0; i < written; ++i)
+    splits += std::to_string(i) + "," + unit_split[by_episode ? episode_of_sample[i] : i] + "\n";
+  write_file_atomic(c.out_dir + "/splits.csv", splits);
+  write_file_atomic(c.out_dir + "/objects.json", objects.dump(1) + "\n");
+
+  DatasetRecipe recipe;
+  recipe.info = info;
+  recipe.command = command_line;
+  recipe.samples = written;
+  recipe.episodes = episode;
+  recipe.every = c.every;
+  recipe.samples_per_episode = per_episode;
+  recipe.randomised = axes;
+  recipe.split_fractions = c.split;
+  recipe.split_unit = by_episode ? "episode" : "sample";
+  recipe.interrupted = interrupted;
+  write_file_atomic(c.out_dir + "/README.md",
+                    dataset_card_markdown(recipe, writer->card_section()));
+  std::cerr << "vtr dataset: " << written << " samples from " << episode << " episode(s) in "
+            << c.out_dir << "\n";
+  std::cout << c.out_dir << std::endl;
+  if (interrupted) return 130;
+  return failed ? 1 : 0;
+}
+
+}  // namespace vtr

@@ -1,0 +1,36 @@
+// The dataset card (README.md) and the train/val/test split of a generated dataset.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/dataset/dataset_writer.h"
+#include "engine/sweep/parameter_axes.h"
+
+namespace vtr {
+
+/// How a dataset was made, for its card.
+struct DatasetRecipe {
+  DatasetInfo info;                     ///< scenario, seed, sensor parameters, objects
+  std::string command;                  ///< the command line that made it
+  std::uint64_t samples = 0;            ///< samples written
+  std::uint64_t episodes = 0;           ///< episodes run
+  std::uint64_t every = 1;              ///< every K-th sensor frame was kept
+  std::uint64_t samples_per_episode = 0;  ///< 0 = until the episode's run ended
+  std::vector<RandomAxis> randomised;   ///< per-episode domain randomisation
+  std::vector<double> split_fractions;  ///< train, val, test
+  std::string split_unit;               ///< "episode" or "sample"
+  bool interrupted = false;             ///< stopped before all samples were made
+};
+
+/// Markdown text of the card: scenario, seed, sensor parameters, units, frames, file layout
+/// (`writer_section` from the writer), randomisation and splits.
+std::string dataset_card_markdown(const DatasetRecipe& recipe, const std::string& writer_section);
+
+/// Split of `count` units into contiguous train / val / test blocks by `fractions` (summing to
+/// 1): unit i gets "train", "val" or "test".
+std::vector<std::string> contiguous_splits(std::uint64_t count,
+                                           const std::vector<double>& fractions);
+
+}  // namespace vtr
