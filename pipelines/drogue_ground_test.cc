@@ -272,7 +272,7 @@ class DrogueGroundTest final : public SimPipeline {
         << num(err_range) << ',' << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
         << num(c.base_speed_mps) << ',' << num(c.base_yaw_rate_radps) << ','
         << num(c.turret_angle_rad) << ',' << num(c.lift_height_m) << '\n';
-    if (overlay_) {
+    if (overlay_ && lidar_->records(frame.sequence)) {
       write_file_atomic(lidar_->frame_file(frame.sequence, "_overlay.png"),
                         drogue_overlay_png(frame, estimate));
     }

@@ -42,7 +42,9 @@ sensors:
     # Sensor in the loop (Sec. 2.4): the gain is lowered until mainly the retro tape is bright.
     laser: {gain: 0.05}
     noise: {dead_pixel_fraction: 0.003}
-    record: false
+    # Every 50th frame (2 s) is written with its overlay, for `vtr report`.
+    record: true
+    record_every: 50
 pipelines:
   - name: ground_test
     type: drogue_ground_test
@@ -54,4 +56,4 @@ pipelines:
                  intensity_cap_counts: 2048}
     # The corner leaves no room for Hold 10 ft past the drogue (Sec. 3.5): stop 0.15 m past it.
     guidance: {hold_ahead_m: 0.15}
-record: {truth_rate_hz: 50}
+record: {truth_rate_hz: 50, overlay: true}

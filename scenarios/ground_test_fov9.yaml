@@ -43,7 +43,9 @@ sensors:
     # Fig. 14c: 1 % of the laser energy; only the retro-reflective tape is visible.
     laser: {gain: 0.05, pulse_energy: 0.01}
     noise: {dead_pixel_fraction: 0.003}
-    record: false
+    # Every 50th frame (2 s) is written with its overlay, for `vtr report`.
+    record: true
+    record_every: 50
 pipelines:
   - name: ground_test
     type: drogue_ground_test
@@ -55,4 +57,4 @@ pipelines:
                  intensity_cap_counts: 2048}
     # The corner leaves no room for Hold 10 ft past the drogue (Sec. 3.5): stop 0.15 m past it.
     guidance: {hold_ahead_m: 0.15}
-record: {truth_rate_hz: 50}
+record: {truth_rate_hz: 50, overlay: true}

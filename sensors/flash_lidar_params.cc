@@ -159,6 +159,8 @@ FlashLidarParams parse_flash_lidar(const ConfigNode& item, const Scenario& scena
   parse_laser(item.child_or_null("laser"), p.laser);
   parse_noise(item.child_or_null("noise"), p.noise);
   p.record = item.get<bool>("record", p.record);
+  p.record_every = item.get<std::int64_t>("record_every", p.record_every);
+  item.check(p.record_every >= 1, "record_every", "must be at least 1 (every frame)");
   return p;
 }
 
@@ -204,6 +206,7 @@ YAML::Node flash_lidar_to_yaml(const FlashLidarParams& p) {
   n["noise"]["gain_nonuniformity"] = number_node(z.gain_nonuniformity);
   n["noise"]["dropout_probability"] = number_node(z.dropout_probability);
   n["record"] = p.record;
+  n["record_every"] = p.record_every;
   return n;
 }
 
@@ -245,6 +248,7 @@ FlashLidarParams flash_lidar_from_yaml(const YAML::Node& n) {
   p.noise.gain_nonuniformity = z["gain_nonuniformity"].as<double>();
   p.noise.dropout_probability = z["dropout_probability"].as<double>();
   p.record = n["record"].as<bool>();
+  p.record_every = n["record_every"].as<std::int64_t>();
   return p;
 }
 

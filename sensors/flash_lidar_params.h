@@ -59,6 +59,7 @@ struct FlashLidarParams {
   LidarLaserParams laser;
   LidarNoiseParams noise;
   bool record = false;  ///< write frames/<sensor>/...
+  std::int64_t record_every = 1;  ///< with record: write frames whose sequence % this == 0
 };
 
 /// Names of the presets: asc_128 (seed 000, 128x128, 30 deg), peregrine_32x128 (seed 002,

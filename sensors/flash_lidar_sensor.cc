@@ -73,7 +73,7 @@ void FlashLidarSensor::capture(const World& world) {
   if (q.w() < 0) q.coeffs() *= -1.0;
   frame_.p_WS_m = {X_WS.translation().x(), X_WS.translation().y(), X_WS.translation().z()};
   frame_.q_WS_wxyz = {q.w(), q.x(), q.y(), q.z()};
-  if (params_.record) record(frame_);
+  if (records(frames_)) record(frame_);
   ++frames_;
 }
 

@@ -32,6 +32,10 @@ class FlashLidarSensor final : public SimSensor {
   Eigen::Isometry3d pose_in_world(const World& world) const;
   /// Path of a file of recorded frame `sequence`: frames/NAME/NNNNNN + suffix (e.g. "_range.npy").
   std::string frame_file(std::uint64_t sequence, const std::string& suffix) const;
+  /// True when frame `sequence` is (or will be) written to frames/NAME/.
+  bool records(std::uint64_t sequence) const {
+    return params_.record && sequence % static_cast<std::uint64_t>(params_.record_every) == 0;
+  }
   /// Resolved parameters.
   const FlashLidarParams& params() const { return params_; }
 

@@ -73,3 +73,10 @@ vtr_test(drogue_centre_render_test sensors/drogue_centre_render_test.cc LIBS vtr
 vtr_test(mock_drogue_test models/mock_drogue_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(ground_robot_test models/ground_robot_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(ma3_drogue_test models/ma3_drogue_test.cc LIBS vtr_test_support LABELS render)
+
+# Sweeps, reports and datasets (issue 5).
+vtr_test(sweep_plan_test engine/sweep/sweep_plan_test.cc LIBS vtr_sweep vtr_test_support)
+vtr_test(sweep_spec_test engine/sweep/sweep_spec_test.cc LIBS vtr_sweep vtr_test_support)
+vtr_test(csv_table_test engine/sweep/csv_table_test.cc LIBS vtr_engine)
+vtr_test(sweep_test integration/sweep_test.cc LIBS vtr_sweep vtr_test_support LABELS integration)
+add_dependencies(sweep_test vtr)

@@ -108,11 +108,11 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
   }
   if (est.has("range_error_m")) {
     LinePlot plot{"Range error against range", "true range (m)", "range error (m)",
-                  {{"estimated - true range (m)", range, est.numbers("range_error_m"),
+                  {{"|estimated - true range| (m)", range, est.numbers("range_error_m"),
                     kColours[1], true}},
                   false, false};
     report.figure(plot_both(plot, fig_dir, "range_error_vs_range"),
-                  "Signed range error of the estimate against the true range",
+                  "Absolute range error of the estimate against the true range",
                   "report/range_error_vs_range.svg");
   }
   if (est.has("pixels_passed")) {

@@ -5,7 +5,7 @@
 #   vtr sweep scenarios/sweeps/drogue_motion_dead_pixels.yaml --jobs 2
 name: drogue_motion_dead_pixels
 scenario: ../ground_test_fov30.yaml
-set: {duration_s: 120}
+set: {duration_s: 120, sensors.lidar.record: false}
 random:
   samples: 24
   seed: 7

@@ -8,7 +8,7 @@ name: ground_test_fov_noise
 scenario: ../ground_test_fov30.yaml
 # The laser gain is raised 4x above the tuned 0.05 so that carpet, walls and rods return
 # (Sec. 2.4 before the sensor-in-the-loop tuning): the perception threshold then has work to do.
-set: {duration_s: 120, sensors.lidar.laser.gain: 0.2}
+set: {duration_s: 120, sensors.lidar.record: false, sensors.lidar.laser.gain: 0.2}
 grid:
   sensors.lidar.fov_deg: [9, 30, 45]
   sensors.lidar.noise.range_sigma_m: [0, 0.04, 0.2]

@@ -1,0 +1,214 @@
+// `vtr sweep` / `vtr collect` end to end: results, --jobs, shards, resume after SIGKILL, errors.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "engine/csv_table.h"
+#include "engine/sweep/sweep_record.h"
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kVtr = VTR_BINARY;
+
+// A sweep file in `dir` over the ground test, `duration_s` long runs: FOV x 3 seeds.
+std::string write_sweep(const std::string& dir, double duration_s,
+                        const std::string& fovs = "[30, 45]", int seeds = 3) {
+  const std::string scenario =
+      fs::relative(VTR_SOURCE_DIR "/scenarios/ground_test_fov30.yaml", dir).string();
+  std::ofstream(dir + "/sweep.yaml")
+      << "name: small\nscenario: " << scenario << "\nset: {duration_s: " << duration_s
+      << ", sensors.lidar.record: false, record.overlay: false}\n"
+      << "grid:\n  sensors.lidar.fov_deg: " << fovs << "\nseeds: " << seeds << "\n";
+  return dir + "/sweep.yaml";
+}
+
+// results.csv without the wall-clock columns.
+CsvTable deterministic_part(const std::string& path) {
+  CsvTable table = read_csv_file(path);
+  for (const std::string& column : wall_clock_columns()) {
+    const int c = table.column_index(column);
+    if (c < 0) continue;
+    table.header.erase(table.header.begin() + c);
+    for (auto& row : table.rows) row.erase(row.begin() + c);
+  }
+  return table;
+}
+
+std::size_t complete_runs(const std::string& sweep_dir) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(sweep_dir + "/runs", ec))
+    n += run_is_complete(entry.path().string());
+  return n;
+}
+
+TEST(Sweep, WritesOneRowPerRunWithParamsAndMetricsAndIsIndependentOfJobs) {
+  const std::string dir = test::make_temp_dir("sweep-jobs");
+  const std::string sweep = write_sweep(dir, 2.0);
+  std::string out, err;
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j1 --jobs 1 2>" + dir +
+                                "/err1.txt",
+                            &out),
+            0)
+      << test::read_file(dir + "/err1.txt");
+  EXPECT_EQ(out, dir + "/j1/results.csv\n");
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j2 --jobs 2 2>/dev/null"),
+            0);
+  const CsvTable one = deterministic_part(dir + "/j1/results.csv");
+  const CsvTable two = deterministic_part(dir + "/j2/results.csv");
+  ASSERT_EQ(one.rows.size(), 6u);
+  EXPECT_EQ(one.header, two.header);
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* column : {"run_id", "index", "seed", "sensors.lidar.fov_deg", "status",
+                             "outcome", "frames", "center_error_px_mean", "sim_time_s"})
+    EXPECT_TRUE(one.has(column)) << column;
+  EXPECT_EQ(one.text("sensors.lidar.fov_deg"),
+            (std::vector<std::string>{"30", "30", "30", "45", "45", "45"}));
+  EXPECT_EQ(one.text("seed"), (std::vector<std::string>{"1", "2", "3", "1", "2", "3"}));
+  // Each run directory is a normal run directory named by its id, with the overrides applied.
+  const std::string first = dir + "/j1/runs/" + one.rows[3][0];
+  EXPECT_TRUE(fs::exists(first + "/truth.csv"));
+  EXPECT_NE(test::read_file(first + "/scenario.resolved.yaml").find("fov_deg: [45"),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(dir + "/j1/manifest.json"));
+  EXPECT_NE(test::read_file(dir + "/j1/sweep.resolved.yaml").find("sensors.lidar.fov_deg"),
+            std::string::npos);
+  // Not a TTY: plain progress lines.
+  EXPECT_NE(test::read_file(dir + "/err1.txt").find("progress: 6/6 runs"), std::string::npos);
+
+  // Again: everything is already done, nothing reruns.
+  std::string again;
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j1 2>&1 >/dev/null",
+                            &again),
+            0);
+  EXPECT_NE(again.find("0 ran, 6 already done"), std::string::npos) << again;
+}
+
+TEST(Sweep, ShardsCollectedGiveTheUnshardedResult) {
+  const std::string dir = test::make_temp_dir("sweep-shards");
+  const std::string sweep = write_sweep(dir, 2.0);
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/all 2>/dev/null"), 0);
+  for (int shard = 1; shard <= 3; ++shard) {
+    std::string out;
+    ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --shard " + std::to_string(shard) +
+                                  "/3 --out " + dir + "/s" + std::to_string(shard) + " 2>/dev/null",
+                              &out),
+              0);
+    EXPECT_EQ(out, dir + "/s" + std::to_string(shard) + "/results.shard-" +
+                       std::to_string(shard) + "-of-3.csv\n");
+    EXPECT_EQ(read_csv_file(dir + "/s" + std::to_string(shard) + "/results.shard-" +
+                            std::to_string(shard) + "-of-3.csv")
+                  .rows.size(),
+              2u);
+  }
+  std::string out;
+  ASSERT_EQ(test::run_shell(kVtr + " collect " + dir + "/s1 " + dir + "/s2 " + dir +
+                                "/s3 2>/dev/null",
+                            &out),
+            0);
+  EXPECT_EQ(out, dir + "/s1/results.csv\n");
+  const CsvTable merged = deterministic_part(dir + "/s1/results.csv");
+  const CsvTable whole = deterministic_part(dir + "/all/results.csv");
+  EXPECT_EQ(merged.header, whole.header);
+  EXPECT_EQ(merged.rows, whole.rows);
+}
+
+TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
+  const std::string dir = test::make_temp_dir("sweep-kill");
+  // 12 runs of 10 s of simulation each (a few tenths of a second of wall time).
+  const std::string sweep = write_sweep(dir, 10.0, "[30, 45, 9, 20]", 3);
+  const std::string sweep_dir = dir + "/out";
+  std::string pid_text;
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --jobs 2 --out " + sweep_dir +
+                                " >/dev/null 2>&1 & echo $!",
+                            &pid_text),
+            0);
+  const int pid = std::stoi(pid_text);
+  // Kill it once a few runs are done and others are under way.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (complete_runs(sweep_dir) < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(test::run_shell("kill -KILL " + std::to_string(pid)), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // children die with the sweep
+
+  // What survived: complete runs (remember their summary's inode and bytes) and at most a few
+  // incomplete ones.
+  std::map<std::string, std::pair<ino_t, std::string>> finished;
+  std::size_t incomplete = 0;
+  for (const auto& entry : fs::directory_iterator(sweep_dir + "/runs")) {
+    const std::string run = entry.path().string();
+    if (run_is_complete(run)) {
+      struct stat info {};
+      ASSERT_EQ(stat((run + "/summary.json").c_str(), &info), 0);
+      finished[run] = {info.st_ino, test::read_file(run + "/summary.json")};
+    } else {
+      ++incomplete;
+    }
+  }
+  ASSERT_GE(finished.size(), 3u);
+  ASSERT_LT(finished.size(), 12u) << "the sweep finished before it was killed";
+  // collect counts only the complete runs.
+  ASSERT_EQ(test::run_shell(kVtr + " collect " + sweep_dir + " >/dev/null 2>&1"), 1);
+  EXPECT_EQ(read_csv_file(sweep_dir + "/results.csv").rows.size(), finished.size());
+
+  std::string log;
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --jobs 2 --out " + sweep_dir +
+                                " 2>&1 >/dev/null",
+                            &log),
+            0);
+  EXPECT_NE(log.find(std::to_string(12 - finished.size()) + " ran, " +
+                     std::to_string(finished.size()) + " already done"),
+            std::string::npos)
+      << log << " (incomplete before resume: " << incomplete << ")";
+  for (const auto& [run, before] : finished) {
+    struct stat info {};
+    ASSERT_EQ(stat((run + "/summary.json").c_str(), &info), 0);
+    EXPECT_EQ(info.st_ino, before.first) << run << " was run again";
+    EXPECT_EQ(test::read_file(run + "/summary.json"), before.second);
+  }
+  const CsvTable results = read_csv_file(sweep_dir + "/results.csv");
+  EXPECT_EQ(results.rows.size(), 12u);
+  // The resumed sweep equals one that was never interrupted.
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --jobs 2 --out " + dir +
+                            "/clean >/dev/null 2>&1"),
+            0);
+  EXPECT_EQ(deterministic_part(sweep_dir + "/results.csv").rows,
+            deterministic_part(dir + "/clean/results.csv").rows);
+}
+
+TEST(Sweep, BadSweepFilesAndBadAxesExitTwoWithFileAndLine) {
+  const std::string dir = test::make_temp_dir("sweep-bad");
+  std::ofstream(dir + "/bad.yaml") << "name: bad\nscenario: ../nowhere.yaml\n";
+  std::string err;
+  EXPECT_EQ(test::run_shell(kVtr + " sweep " + dir + "/bad.yaml 2>&1 >/dev/null", &err), 2);
+  EXPECT_NE(err.find(dir + "/bad.yaml:2:11: scenario: scenario file not found"), std::string::npos)
+      << err;
+  // A path the scenario does not have: named at the axis's line of the sweep file.
+  write_sweep(dir, 2.0, "[30, 45]", 1);
+  std::ofstream(dir + "/sweep.yaml", std::ios::app) << "random:\n  samples: 2\n  axes:\n"
+                                                       "    sensors.lidar.fov_dgr: {uniform: [10, 40]}\n";
+  EXPECT_EQ(test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --out " + dir +
+                                "/o 2>&1 >/dev/null",
+                            &err),
+            2);
+  EXPECT_NE(err.find(dir + "/sweep.yaml:10:28: random.axes.sensors.lidar.fov_dgr: run 0"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("unknown key 'fov_dgr' (did you mean 'fov_deg'?)"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/o/runs"));
+  EXPECT_EQ(test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --shard 4/3 2>&1 >/dev/null",
+                            &err),
+            2);
+  EXPECT_NE(err.find("--shard: needs 1 <= I <= N"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace vtr
