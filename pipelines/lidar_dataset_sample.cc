@@ -81,10 +81,12 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
       std::size_t i = 0;
       ++sampled;
       if (!pixel_index(f, project_to_pixel(f, p_S), i)) continue;
-      // Unoccluded when nothing nearer than the ring point is seen along that pixel (the pixel
-      // centre may pass beside a thin band and hit the background: that is not an occlusion).
+      // Unoccluded when the pixel sees the drogue itself (its own rods do not hide it, as in BOP's
+      // visib_fract) or nothing nearer than the ring point (the pixel centre may pass beside a
+      // thin band and hit the background: that is not an occlusion).
       const float seen = f.ideal_range_m[i];
-      if (!std::isfinite(seen) || seen >= p_S.norm() - 0.05) ++visible;
+      const bool own = std::find(label.ids.begin(), label.ids.end(), f.object_id[i]) != label.ids.end();
+      if (own || !std::isfinite(seen) || seen >= p_S.norm() - 0.05) ++visible;
     }
     radii_px.push_back(count > 0 ? nlohmann::json(sum / count) : nlohmann::json());
     radii_m.push_back(ring.outer_radius_m);

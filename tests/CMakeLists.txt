@@ -80,3 +80,7 @@ vtr_test(sweep_spec_test engine/sweep/sweep_spec_test.cc LIBS vtr_sweep vtr_test
 vtr_test(csv_table_test engine/sweep/csv_table_test.cc LIBS vtr_engine)
 vtr_test(sweep_test integration/sweep_test.cc LIBS vtr_sweep vtr_test_support LABELS integration)
 add_dependencies(sweep_test vtr)
+vtr_test(report_test integration/report_test.cc LIBS vtr_test_support LABELS "integration;browser")
+add_dependencies(report_test vtr)
+vtr_test(dataset_test integration/dataset_test.cc LIBS vtr_test_support LABELS "integration;render")
+add_dependencies(dataset_test vtr)

@@ -34,7 +34,8 @@ struct ObjectLabel {
   Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();  ///< object pose in the optical frame
   std::size_t pixel_count = 0;         ///< pixels whose object_id is one of `ids`
   std::optional<std::array<int, 4>> bbox_xywh;  ///< tight box of those pixels (x, y, w, h), px
-  double visible_fraction = 0.0;       ///< share of the object's outline in view and unoccluded
+  double visible_fraction = 0.0;       ///< share of the object's outline in view and not hidden by
+                                       ///< another object
   nlohmann::json extra = nlohmann::json::object();  ///< sampler-specific labels (ring radii)
 };
 

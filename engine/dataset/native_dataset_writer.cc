@@ -123,7 +123,7 @@ Labels per object (`objects[]` in `_labels.json`):
 | `X_SO` | m, quaternion | drogue pose in the optical frame (its +x is the drogue axis) |
 | `ring_radii_px` | px | mean projected radius of each ring's outer edge (canopy ring first) |
 | `ring_radii_m` | m | the same radii in metres |
-| `visible_fraction` | 1 | share of points sampled along the rings that fall in the image and are not hidden behind a nearer surface |
+| `visible_fraction` | 1 | share of points sampled along the rings that fall in the image and are not hidden behind a nearer surface of another object |
 | `bbox_xywh` | px | tight box of the pixels whose `object_id` belongs to the object (x, y, width, height); null when none |
 | `pixel_count` | px | number of those pixels |
 | `object_ids` | | the object's `object_id` values |
