@@ -19,12 +19,6 @@
 namespace vtr {
 namespace {
 
-[[noreturn]] void bad_option(const std::string& key, const std::string& message) {
-  SourceLocation loc;
-  loc.file = "<command line>";
-  throw InputError(loc, key, message);
-}
-
 std::vector<RandomAxis> load_randomization(const std::string& path) {
   if (path.empty()) return {};
   std::ifstream in(path, std::ios::binary);
@@ -56,14 +50,14 @@ std::string episode_dir(const std::string& root, std::uint64_t episode) {
 int dataset_command(const DatasetCommand& c, const std::string& command_line,
                     const std::atomic<bool>& stop) {
   namespace fs = std::filesystem;
-  if (c.frames == 0) bad_option("--frames", "must be at least 1");
-  if (c.every == 0) bad_option("--every", "must be at least 1");
+  if (c.frames == 0) throw_option_error("--frames", "must be at least 1");
+  if (c.every == 0) throw_option_error("--every", "must be at least 1");
   if (c.split.size() != 3 || std::abs(c.split[0] + c.split[1] + c.split[2] - 1.0) > 1e-9 ||
       c.split[0] < 0 || c.split[1] < 0 || c.split[2] < 0)
-    bad_option("--split", "expected three fractions train,val,test that sum to 1");
+    throw_option_error("--split", "expected three fractions train,val,test that sum to 1");
   std::error_code ec;
   if (fs::exists(c.out_dir, ec) && !fs::is_empty(c.out_dir, ec))
-    bad_option("--out", c.out_dir + " is not empty; give a new directory for the dataset");
+    throw_option_error("--out", c.out_dir + " is not empty; give a new directory for the dataset");
   const std::vector<RandomAxis> axes = load_randomization(c.randomize_file);
   const Extensions extensions = builtin_extensions();
   ScenarioOverrides base_overrides;
@@ -78,15 +72,16 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
       break;
     }
   if (sensor_spec == nullptr)
-    bad_option("--sensor", sensor.empty() ? "the scenario has no flash_lidar sensor"
-                                          : "the scenario has no flash_lidar sensor named '" +
-                                                sensor + "'");
+    throw_option_error("--sensor",
+                       sensor.empty()
+                           ? "the scenario has no flash_lidar sensor"
+                           : "the scenario has no flash_lidar sensor named '" + sensor + "'");
   sensor = sensor_spec->name;
   const std::unique_ptr<DatasetWriter> writer = [&]() {
     try {
       return make_dataset_writer(c.format);
     } catch (const std::invalid_argument& e) {
-      bad_option("--format", std::string(e.what()) + "; known: native");
+      throw_option_error("--format", std::string(e.what()) + "; known: native");
     }
   }();
   const std::uint64_t per_episode = c.per_episode ? *c.per_episode : (axes.empty() ? 0 : 1);
@@ -97,7 +92,8 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   info.scenario = base.name;
   info.scenario_file = c.scenario.empty() ? "(default scenario)" : c.scenario;
   info.seed = base.seed;
-  info.sensor = {{"sensor", sensor}, {"type", "flash_lidar"}, {"params", yaml_to_json(sensor_spec->params)}};
+  info.sensor = {
+      {"sensor", sensor}, {"type", "flash_lidar"}, {"params", yaml_to_json(sensor_spec->params)}};
   for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
   writer->begin(info);
 
@@ -119,8 +115,8 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
     DatasetCaptureConfig capture;
     capture.sensor = sensor;
     capture.every = c.every;
-    capture.max_samples = per_episode == 0 ? c.frames - written
-                                           : std::min(per_episode, c.frames - written);
+    capture.max_samples =
+        per_episode == 0 ? c.frames - written : std::min(per_episode, c.frames - written);
     capture.first_index = written;
     capture.episode = episode;
     capture.seed = scenario.seed;
@@ -142,7 +138,8 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
           std::string category;
           for (const EntitySpec& e : scenario.entities)
             if (e.name == entity) category = e.model.empty() ? "shape" : e.model;
-          objects[std::to_string(b + 1)] = {{"body", body}, {"entity", entity}, {"category", category}};
+          objects[std::to_string(b + 1)] = {
+              {"body", body}, {"entity", entity}, {"category", category}};
         }
       }
       std::vector<std::unique_ptr<SimPipeline>> extra;

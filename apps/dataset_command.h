@@ -11,17 +11,17 @@ namespace vtr {
 
 /// Options of `vtr dataset`.
 struct DatasetCommand {
-  std::string scenario;                    ///< scenario file or shipped name
-  std::string out_dir;                     ///< dataset directory (must not hold a dataset)
-  std::uint64_t frames = 100;              ///< samples to write
-  std::uint64_t every = 1;                 ///< keep every K-th sensor frame
-  std::optional<std::uint64_t> seed;       ///< root seed; default the scenario's
-  std::vector<std::string> set;            ///< fixed --set overrides
-  std::string randomize_file;              ///< YAML with `axes:` drawn per episode; empty = none
+  std::string scenario;                      ///< scenario file or shipped name
+  std::string out_dir;                       ///< dataset directory (must not hold a dataset)
+  std::uint64_t frames = 100;                ///< samples to write
+  std::uint64_t every = 1;                   ///< keep every K-th sensor frame
+  std::optional<std::uint64_t> seed;         ///< root seed; default the scenario's
+  std::vector<std::string> set;              ///< fixed --set overrides
+  std::string randomize_file;                ///< YAML with `axes:` drawn per episode; empty = none
   std::optional<std::uint64_t> per_episode;  ///< samples per episode; default: 1 when randomised,
                                              ///< else until the run ends
-  std::string sensor;                      ///< flash-LiDAR name; empty = the first one
-  std::string format = "native";           ///< writer format
+  std::string sensor;                        ///< flash-LiDAR name; empty = the first one
+  std::string format = "native";             ///< writer format
   std::vector<double> split = {0.8, 0.1, 0.1};  ///< train, val, test fractions
 };
 

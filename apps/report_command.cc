@@ -8,23 +8,15 @@
 #include "engine/report/sweep_report.h"
 
 namespace vtr {
-namespace {
-
-[[noreturn]] void bad(const std::string& key, const std::string& message) {
-  SourceLocation loc;
-  loc.file = "<command line>";
-  throw InputError(loc, key, message);
-}
-
-}  // namespace
-
 int report_command(const ReportCommand& command) {
   namespace fs = std::filesystem;
   const bool is_sweep = fs::exists(command.dir + "/manifest.json");
   const bool is_run = fs::exists(command.dir + "/summary.json");
   if (!is_sweep && !is_run)
-    bad("dir", command.dir + " is neither a run directory (summary.json) nor a sweep directory "
-               "(manifest.json)");
+    throw_option_error("dir",
+                       command.dir +
+                           " is neither a run directory (summary.json) nor a sweep directory "
+                           "(manifest.json)");
   try {
     if (is_run) {
       std::cout << write_run_report(command.dir) << std::endl;
@@ -33,13 +25,14 @@ int report_command(const ReportCommand& command) {
     SweepReportOptions options;
     if (!command.axes.empty()) {
       const std::size_t comma = command.axes.find(',');
-      if (comma == std::string::npos) bad("--axes", "expected X,Y (two axis paths)");
+      if (comma == std::string::npos) throw_option_error("--axes", "expected X,Y (two axis paths)");
       options.x_axis = command.axes.substr(0, comma);
       options.y_axis = command.axes.substr(comma + 1);
     }
     if (!command.success.empty()) {
       const std::size_t eq = command.success.find('=');
-      if (eq == std::string::npos) bad("--success", "expected COLUMN=VALUE, e.g. outcome=captured");
+      if (eq == std::string::npos)
+        throw_option_error("--success", "expected COLUMN=VALUE, e.g. outcome=captured");
       options.success_column = command.success.substr(0, eq);
       options.success_value = command.success.substr(eq + 1);
     }

@@ -55,8 +55,6 @@ void validate_runs(const SweepPlan& plan) {
 
 void parse_shard(const std::string& text, int& shard, int& count) {
   const std::size_t slash = text.find('/');
-  SourceLocation loc;
-  loc.file = "<command line>";
   try {
     std::size_t used_i = 0, used_n = 0;
     shard = std::stoi(text.substr(0, slash), &used_i);
@@ -64,10 +62,10 @@ void parse_shard(const std::string& text, int& shard, int& count) {
     if (slash == std::string::npos || used_i != slash || used_n != text.size() - slash - 1)
       throw std::invalid_argument(text);
   } catch (const std::exception&) {
-    throw InputError(loc, "--shard", "expected I/N, e.g. 2/8; got '" + text + "'");
+    throw_option_error("--shard", "expected I/N, e.g. 2/8; got '" + text + "'");
   }
   if (count < 1 || shard < 1 || shard > count)
-    throw InputError(loc, "--shard", "needs 1 <= I <= N; got '" + text + "'");
+    throw_option_error("--shard", "needs 1 <= I <= N; got '" + text + "'");
 }
 
 int sweep_command(const SweepCommand& command, const std::atomic<bool>& stop) {
@@ -87,8 +85,8 @@ int sweep_command(const SweepCommand& command, const std::atomic<bool>& stop) {
   const SweepTally tally = execute_sweep(plan, options);
   std::cerr << "vtr sweep: " << tally.ran << " ran, " << tally.skipped << " already done, "
             << tally.failed << " failed" << (tally.interrupted ? ", interrupted" : "") << "\n";
-  std::cout << options.sweep_dir << "/"
-            << shard_results_name(options.shard, options.shard_count) << std::endl;
+  std::cout << options.sweep_dir << "/" << shard_results_name(options.shard, options.shard_count)
+            << std::endl;
   if (tally.interrupted) return 130;
   return tally.failed > 0 ? 1 : 0;
 }

@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 170.0));
 
   vtr::SweepCommand sweep;
-  CLI::App* sweep_app = app.add_subcommand(
-      "sweep", "Run every point of a parameter sweep (resumes by default)");
+  CLI::App* sweep_app =
+      app.add_subcommand("sweep", "Run every point of a parameter sweep (resumes by default)");
   sweep_app->add_option("sweep_file", sweep.sweep_file, "Sweep YAML file")->required();
   sweep_app->add_option("--out", sweep.out_dir, "Sweep directory (default: sweeps/NAME)");
   sweep_app->add_option("--jobs,-j", sweep.jobs, "Runs in parallel (processes)")
@@ -89,8 +89,7 @@ int main(int argc, char** argv) {
       "dataset", "Write labelled synthetic sensor frames (npy, PCD, labels, card, splits)");
   dataset_app->add_option("scenario", dataset.scenario, "Scenario YAML file or shipped name")
       ->required();
-  dataset_app->add_option("--out", dataset.out_dir, "Dataset directory (new or empty)")
-      ->required();
+  dataset_app->add_option("--out", dataset.out_dir, "Dataset directory (new or empty)")->required();
   dataset_app->add_option("--frames", dataset.frames, "Samples to write")->capture_default_str();
   dataset_app->add_option("--every", dataset.every, "Keep every K-th sensor frame")
       ->capture_default_str();

@@ -9,8 +9,9 @@ namespace {
 
 // .npy bytes of a row-major 2-D array whose elements are `descr` (e.g. "<f4").
 std::string npy_bytes(const char* descr, const void* data, std::size_t bytes, int rows, int cols) {
-  std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" +
-                       std::to_string(rows) + ", " + std::to_string(cols) + "), }";
+  std::string header = std::string("{'descr': '") + descr +
+                       "', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
+                       std::to_string(cols) + "), }";
   const std::size_t unpadded = 10 + header.size() + 1;  // magic(6) version(2) length(2) ... '\n'
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';

@@ -26,4 +26,10 @@ InputError::InputError(SourceLocation location, std::string key_path, std::strin
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}
 
+void throw_option_error(const std::string& key, const std::string& message) {
+  SourceLocation loc;
+  loc.file = "<command line>";
+  throw InputError(loc, key, message);
+}
+
 }  // namespace vtr

@@ -31,6 +31,9 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// Throws the InputError of a bad command-line option `key` (file "<command line>").
+[[noreturn]] void throw_option_error(const std::string& key, const std::string& message);
+
 /// A run that started but cannot go on (physics blow-up, NaN, body out of bounds).
 class RunFailure : public std::runtime_error {
  public:

@@ -1,5 +1,7 @@
 #include "engine/number_format.h"
 
+#include <cstdio>
+
 #include <charconv>
 #include <cmath>
 
@@ -10,6 +12,12 @@ std::string format_number(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+std::string sequence_stem(std::uint64_t sequence) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%06llu", static_cast<unsigned long long>(sequence));
+  return buffer;
 }
 
 }  // namespace vtr

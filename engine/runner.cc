@@ -194,8 +194,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   try {
     sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options.run_dir);
     SensorSet& sensors = *sensor_set;
-    pipeline_set =
-        std::make_unique<PipelineSet>(scenario, extensions, world, options, sensors);
+    pipeline_set = std::make_unique<PipelineSet>(scenario, extensions, world, options, sensors);
     PipelineSet& pipelines = *pipeline_set;
     check_world_health(world, scenario.world);
     recorder.record_truth(world);

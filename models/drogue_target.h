@@ -16,9 +16,9 @@ struct DrogueRing {
 
 /// Ground truth of a drogue for the catch criteria, error metrics and dataset labels.
 struct DrogueTarget {
-  std::size_t body = 0;          ///< world body whose origin is the canopy ring's centre and whose
-                                 ///< +x is the drogue axis, pointing at the receiver
-  double outer_radius_m = 0.0;   ///< canopy ring outer radius, metres
+  std::size_t body = 0;           ///< world body whose origin is the canopy ring's centre and whose
+                                  ///< +x is the drogue axis, pointing at the receiver
+  double outer_radius_m = 0.0;    ///< canopy ring outer radius, metres
   std::vector<DrogueRing> rings;  ///< canopy ring first
 };
 

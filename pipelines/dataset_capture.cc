@@ -50,10 +50,8 @@ std::unique_ptr<SimPipeline> make_dataset_capture(const DatasetCaptureConfig& co
                                                   const PipelineRuntime& runtime) {
   const auto* lidar = dynamic_cast<const FlashLidarSensor*>(runtime.find_sensor(config.sensor));
   if (lidar == nullptr) {
-    SourceLocation loc;
-    loc.file = "<command line>";
-    throw InputError(loc, "--sensor",
-                     "the scenario has no flash_lidar sensor named '" + config.sensor + "'");
+    throw_option_error("--sensor",
+                       "the scenario has no flash_lidar sensor named '" + config.sensor + "'");
   }
   return std::make_unique<DatasetCapture>(config, runtime, *lidar);
 }

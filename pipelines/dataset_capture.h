@@ -12,15 +12,15 @@ namespace vtr {
 
 /// What one episode captures.
 struct DatasetCaptureConfig {
-  std::string sensor;                 ///< flash-LiDAR sensor name
-  std::uint64_t every = 1;            ///< capture frames whose sequence % every == 0
-  std::uint64_t max_samples = 1;      ///< samples of this episode (then the episode ends)
-  std::uint64_t first_index = 0;      ///< dataset index of the episode's first sample
-  std::uint64_t episode = 0;          ///< episode number
-  std::uint64_t seed = 0;             ///< the episode's run seed
+  std::string sensor;             ///< flash-LiDAR sensor name
+  std::uint64_t every = 1;        ///< capture frames whose sequence % every == 0
+  std::uint64_t max_samples = 1;  ///< samples of this episode (then the episode ends)
+  std::uint64_t first_index = 0;  ///< dataset index of the episode's first sample
+  std::uint64_t episode = 0;      ///< episode number
+  std::uint64_t seed = 0;         ///< the episode's run seed
   std::vector<std::pair<std::string, std::string>> randomised;  ///< values drawn for it
-  DatasetWriter* writer = nullptr;    ///< where samples go (not owned)
-  std::function<void(const DatasetSample&)> on_sample;  ///< optional, after each write
+  DatasetWriter* writer = nullptr;                              ///< where samples go (not owned)
+  std::function<void(const DatasetSample&)> on_sample;          ///< optional, after each write
 };
 
 /// Makes the capture pipeline. Throws InputError (key --sensor) when the run has no flash LiDAR

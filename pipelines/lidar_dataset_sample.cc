@@ -59,7 +59,8 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
       const std::uint32_t id = f.object_id[f.index(row, col)];
       if (std::find(label.ids.begin(), label.ids.end(), id) == label.ids.end()) continue;
       ++label.pixel_count;
-      x0 = std::min(x0, col), y0 = std::min(y0, row), x1 = std::max(x1, col), y1 = std::max(y1, row);
+      x0 = std::min(x0, col), y0 = std::min(y0, row), x1 = std::max(x1, col),
+      y1 = std::max(y1, row);
     }
   }
   if (label.pixel_count > 0) label.bbox_xywh = std::array<int, 4>{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
@@ -75,7 +76,8 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
     const double mid = 0.5 * (ring.outer_radius_m + ring.inner_radius_m);
     for (int k = 0; k < kVisibilitySamplesPerRing; ++k) {
       const double theta = kTwoPi * k / kVisibilitySamplesPerRing;
-      const Eigen::Vector2d edge = project_to_pixel(f, X_SO * ring_point(ring, ring.outer_radius_m, theta));
+      const Eigen::Vector2d edge =
+          project_to_pixel(f, X_SO * ring_point(ring, ring.outer_radius_m, theta));
       if (std::isfinite(edge.x())) sum += (edge - centre).norm(), ++count;
       const Eigen::Vector3d p_S = X_SO * ring_point(ring, mid, theta);
       std::size_t i = 0;
@@ -85,7 +87,8 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
       // visib_fract) or nothing nearer than the ring point (the pixel centre may pass beside a
       // thin band and hit the background: that is not an occlusion).
       const float seen = f.ideal_range_m[i];
-      const bool own = std::find(label.ids.begin(), label.ids.end(), f.object_id[i]) != label.ids.end();
+      const bool own =
+          std::find(label.ids.begin(), label.ids.end(), f.object_id[i]) != label.ids.end();
       if (own || !std::isfinite(seen) || seen >= p_S.norm() - 0.05) ++visible;
     }
     radii_px.push_back(count > 0 ? nlohmann::json(sum / count) : nlohmann::json());

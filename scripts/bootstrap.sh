@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # vtr set-up: installs missing Debian packages, configures and builds, then
-#   bootstrap.sh run   [vtr run args...]  -> runs the default scenario and prints the run directory
+#   bootstrap.sh run   [vtr run args...]  -> runs the default scenario, writes its report.html and
+#                                            prints the run directory
 #   bootstrap.sh test                      -> runs the whole test suite through ctest
 #   bootstrap.sh build                     -> only installs and builds
 # Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan).
@@ -14,6 +15,8 @@ packages=(
   libtinygltf-dev libstb-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
   libgtest-dev libbenchmark-dev clang-format
 )
+# The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test).
+if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -45,7 +48,18 @@ mode=${1:-build}
 shift || true
 case "$mode" in
   build) ;;
-  run) exec "$build_dir/apps/vtr" run "$@" ;;
+  run)
+    # The main job: the default scenario, then its report (RUN/report.html); prints RUN.
+    set +e
+    run_dir=$("$build_dir/apps/vtr" run "$@")
+    code=$?
+    set -e
+    if [ -n "$run_dir" ] && [ -f "$run_dir/summary.json" ]; then
+      "$build_dir/apps/vtr" report "$run_dir" >&2 || true
+    fi
+    [ -n "$run_dir" ] && echo "$run_dir"
+    exit "$code"
+    ;;
   test) cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
   *) echo "usage: $0 {build|run|test} [args...]" >&2; exit 2 ;;
 esac

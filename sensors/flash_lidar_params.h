@@ -58,7 +58,7 @@ struct FlashLidarParams {
   double k2 = 0.0;                   ///< radial distortion r^4 coefficient
   LidarLaserParams laser;
   LidarNoiseParams noise;
-  bool record = false;  ///< write frames/<sensor>/...
+  bool record = false;            ///< write frames/<sensor>/...
   std::int64_t record_every = 1;  ///< with record: write frames whose sequence % this == 0
 };
 

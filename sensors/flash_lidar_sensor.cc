@@ -15,9 +15,7 @@ namespace vtr {
 namespace {
 
 std::string frame_stem(std::uint64_t seq) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%06llu", static_cast<unsigned long long>(seq));
-  return buffer;
+  return sequence_stem(seq);
 }
 
 }  // namespace

@@ -10,9 +10,11 @@ namespace vtr {
 std::vector<std::string> contiguous_splits(std::uint64_t count,
                                            const std::vector<double>& fractions) {
   const auto train = static_cast<std::uint64_t>(std::llround(fractions.at(0) * count));
-  const auto val = static_cast<std::uint64_t>(std::llround((fractions.at(0) + fractions.at(1)) * count));
+  const auto val =
+      static_cast<std::uint64_t>(std::llround((fractions.at(0) + fractions.at(1)) * count));
   std::vector<std::string> out;
-  for (std::uint64_t i = 0; i < count; ++i) out.push_back(i < train ? "train" : i < val ? "val" : "test");
+  for (std::uint64_t i = 0; i < count; ++i)
+    out.push_back(i < train ? "train" : i < val ? "val" : "test");
   return out;
 }
 

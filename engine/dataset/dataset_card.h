@@ -12,16 +12,16 @@ namespace vtr {
 
 /// How a dataset was made, for its card.
 struct DatasetRecipe {
-  DatasetInfo info;                     ///< scenario, seed, sensor parameters, objects
-  std::string command;                  ///< the command line that made it
-  std::uint64_t samples = 0;            ///< samples written
-  std::uint64_t episodes = 0;           ///< episodes run
-  std::uint64_t every = 1;              ///< every K-th sensor frame was kept
+  DatasetInfo info;                       ///< scenario, seed, sensor parameters, objects
+  std::string command;                    ///< the command line that made it
+  std::uint64_t samples = 0;              ///< samples written
+  std::uint64_t episodes = 0;             ///< episodes run
+  std::uint64_t every = 1;                ///< every K-th sensor frame was kept
   std::uint64_t samples_per_episode = 0;  ///< 0 = until the episode's run ended
-  std::vector<RandomAxis> randomised;   ///< per-episode domain randomisation
-  std::vector<double> split_fractions;  ///< train, val, test
-  std::string split_unit;               ///< "episode" or "sample"
-  bool interrupted = false;             ///< stopped before all samples were made
+  std::vector<RandomAxis> randomised;     ///< per-episode domain randomisation
+  std::vector<double> split_fractions;    ///< train, val, test
+  std::string split_unit;                 ///< "episode" or "sample"
+  bool interrupted = false;               ///< stopped before all samples were made
 };
 
 /// Markdown text of the card: scenario, seed, sensor parameters, units, frames, file layout

@@ -6,7 +6,9 @@
 
 namespace vtr {
 
-std::vector<std::string> dataset_formats() { return {"native"}; }
+std::vector<std::string> dataset_formats() {
+  return {"native"};
+}
 
 std::unique_ptr<DatasetWriter> make_dataset_writer(const std::string& format) {
   if (format == "native") return std::make_unique<NativeDatasetWriter>();

@@ -15,12 +15,12 @@ namespace vtr {
 
 /// What a writer is told about the whole dataset before the first sample.
 struct DatasetInfo {
-  std::string dir;                  ///< dataset root directory (exists)
-  std::string scenario;             ///< scenario name
-  std::string scenario_file;        ///< scenario file as given
-  std::uint64_t seed = 0;           ///< root seed (episode e runs with seed + e)
-  nlohmann::json sensor;            ///< resolved sensor parameters
-  nlohmann::json objects;           ///< object id -> {body, entity, category} of the first episode
+  std::string dir;            ///< dataset root directory (exists)
+  std::string scenario;       ///< scenario name
+  std::string scenario_file;  ///< scenario file as given
+  std::uint64_t seed = 0;     ///< root seed (episode e runs with seed + e)
+  nlohmann::json sensor;      ///< resolved sensor parameters
+  nlohmann::json objects;     ///< object id -> {body, entity, category} of the first episode
   std::vector<std::string> randomised_axes;  ///< paths randomised per episode (may be empty)
 };
 

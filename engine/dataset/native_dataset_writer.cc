@@ -12,12 +12,12 @@ namespace vtr {
 namespace {
 
 std::string stem(std::uint64_t index) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%06llu", static_cast<unsigned long long>(index));
-  return text;
+  return sequence_stem(index);
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json pose_json(const Eigen::Isometry3d& X) {
   Eigen::Quaterniond q(X.linear());
@@ -32,27 +32,33 @@ nlohmann::json pose_json(const Eigen::Isometry3d& X) {
 nlohmann::json NativeDatasetWriter::labels_json(const DatasetSample& s) {
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectLabel& o : s.objects) {
-    nlohmann::json j = {{"name", o.name},
-                        {"category", o.category},
-                        {"object_ids", o.ids},
-                        {"centre_px", {number(o.centre_px.x()), number(o.centre_px.y())}},
-                        {"centre_S_m", {o.centre_S_m.x(), o.centre_S_m.y(), o.centre_S_m.z()}},
-                        {"X_SO", pose_json(o.X_SO)},
-                        {"pixel_count", o.pixel_count},
-                        {"bbox_xywh", o.bbox_xywh ? nlohmann::json(*o.bbox_xywh) : nlohmann::json()},
-                        {"visible_fraction", o.visible_fraction}};
+    nlohmann::json j = {
+        {"name", o.name},
+        {"category", o.category},
+        {"object_ids", o.ids},
+        {"centre_px", {number(o.centre_px.x()), number(o.centre_px.y())}},
+        {"centre_S_m", {o.centre_S_m.x(), o.centre_S_m.y(), o.centre_S_m.z()}},
+        {"X_SO", pose_json(o.X_SO)},
+        {"pixel_count", o.pixel_count},
+        {"bbox_xywh", o.bbox_xywh ? nlohmann::json(*o.bbox_xywh) : nlohmann::json()},
+        {"visible_fraction", o.visible_fraction}};
     for (auto it = o.extra.begin(); it != o.extra.end(); ++it) j[it.key()] = it.value();
     objects.push_back(j);
   }
   nlohmann::json randomised = nlohmann::json::object();
   for (const auto& [path, value] : s.randomised) randomised[path] = value;
-  return {{"sample", s.index},       {"episode", s.episode},
-          {"seed", s.seed},          {"frame", s.frame},
-          {"t_s", s.stamp_s},        {"sensor", s.sensor},
+  return {{"sample", s.index},
+          {"episode", s.episode},
+          {"seed", s.seed},
+          {"frame", s.frame},
+          {"t_s", s.stamp_s},
+          {"sensor", s.sensor},
           {"sensor_type", s.sensor_type},
-          {"K", s.K},                {"distortion", {{"k1", s.distortion[0]}, {"k2", s.distortion[1]}}},
+          {"K", s.K},
+          {"distortion", {{"k1", s.distortion[0]}, {"k2", s.distortion[1]}}},
           {"X_WS", pose_json(s.X_WS)},
-          {"objects", objects},      {"object_names", s.object_names},
+          {"objects", objects},
+          {"object_names", s.object_names},
           {"randomised", randomised}};
 }
 
@@ -84,7 +90,8 @@ void NativeDatasetWriter::write(const DatasetSample& s) {
   std::ostream& out = index_->stream();
   out << s.index << ',' << s.episode << ',' << s.seed << ',' << s.frame << ','
       << format_number(s.stamp_s);
-  for (const std::string& name : channel_names_) out << ",samples/" << stem(s.index) << "_" << name << ".npy";
+  for (const std::string& name : channel_names_)
+    out << ",samples/" << stem(s.index) << "_" << name << ".npy";
   out << ",samples/" << stem(s.index) << ".pcd,samples/" << stem(s.index) << "_labels.json";
   for (const std::string& axis : randomised_axes_) {
     std::string value;

@@ -2,6 +2,8 @@
 
 #include <plplot/plplot.h>
 
+#include "engine/plot/plot_output.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,8 +12,6 @@
 namespace vtr {
 
 void write_heat_map(const HeatMap& map, const std::string& path, int width_px, int height_px) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext != ".png" && ext != ".svg") throw std::runtime_error(path + ": plots are .png or .svg");
   const std::size_t nx = map.x_ticks.size(), ny = map.y_ticks.size();
   bool shaped = nx > 0 && ny > 0 && map.values.size() == ny;
   for (const auto& row : map.values) shaped = shaped && row.size() == nx;
@@ -20,12 +20,7 @@ void write_heat_map(const HeatMap& map, const std::string& path, int width_px, i
     for (const auto& row : map.text) shaped = shaped && row.size() == nx;
   }
   if (!shaped) throw std::runtime_error(path + ": heat map values do not match its axes");
-  const std::string partial = path + ".partial";
-  plsdev(ext == ".png" ? "pngcairo" : "svgcairo");
-  plsfnam(partial.c_str());
-  const std::string geometry = std::to_string(width_px) + "x" + std::to_string(height_px);
-  plsetopt("geometry", geometry.c_str());
-  plscolbg(255, 255, 255);
+  const std::string partial = begin_plot_output(path, width_px, height_px);
   // cmap1: red (value_min) -> yellow -> green (value_max), in RGB.
   PLFLT at[3] = {0.0, 0.5, 1.0}, r[3] = {0.84, 0.99, 0.10}, g[3] = {0.19, 0.85, 0.60},
         b[3] = {0.15, 0.35, 0.33};
@@ -43,8 +38,8 @@ void write_heat_map(const HeatMap& map, const std::string& path, int width_px, i
       const double v = map.values[row][col];
       PLFLT x[4] = {static_cast<PLFLT>(col), static_cast<PLFLT>(col + 1),
                     static_cast<PLFLT>(col + 1), static_cast<PLFLT>(col)};
-      PLFLT y[4] = {static_cast<PLFLT>(row), static_cast<PLFLT>(row),
-                    static_cast<PLFLT>(row + 1), static_cast<PLFLT>(row + 1)};
+      PLFLT y[4] = {static_cast<PLFLT>(row), static_cast<PLFLT>(row), static_cast<PLFLT>(row + 1),
+                    static_cast<PLFLT>(row + 1)};
       if (std::isfinite(v))
         plcol1(std::clamp((v - map.value_min) / span, 0.0, 1.0));
       else
@@ -63,10 +58,13 @@ void write_heat_map(const HeatMap& map, const std::string& path, int width_px, i
   for (std::size_t row = 0; row < ny; ++row)
     plmtex("lv", 1.0, (row + 0.5) / static_cast<double>(ny), 1.0, map.y_ticks[row].c_str());
   plmtex("b", 3.2, 0.5, 0.5, map.x_label.c_str());
-  plmtex("l", 14.0, 0.5, 0.5, map.y_label.c_str());
+  // A long axis name (a dotted parameter path) is drawn smaller so that it fits the plot's height.
+  const double y_scale = std::min(1.0, 42.0 / std::max<double>(1.0, map.y_label.size()));
+  plschr(0.0, y_scale);
+  plmtex("l", 14.0 / y_scale, 0.5, 0.5, map.y_label.c_str());
+  plschr(0.0, 1.0);
   plmtex("t", 1.5, 0.5, 0.5, map.title.c_str());
-  plend();
-  std::filesystem::rename(partial, path);
+  finish_plot_output(partial, path);
 }
 
 }  // namespace vtr

@@ -9,14 +9,14 @@ namespace vtr {
 /// A grid of cells, each with a value in [value_min, value_max] and a text drawn inside it.
 struct HeatMap {
   std::string title;
-  std::string x_label;                       ///< axis name with unit
-  std::string y_label;                       ///< axis name with unit
-  std::vector<std::string> x_ticks;          ///< one label per column
-  std::vector<std::string> y_ticks;          ///< one label per row (bottom row first)
-  std::vector<std::vector<double>> values;   ///< values[row][column]; NaN = no data (grey)
+  std::string x_label;                         ///< axis name with unit
+  std::string y_label;                         ///< axis name with unit
+  std::vector<std::string> x_ticks;            ///< one label per column
+  std::vector<std::string> y_ticks;            ///< one label per row (bottom row first)
+  std::vector<std::vector<double>> values;     ///< values[row][column]; NaN = no data (grey)
   std::vector<std::vector<std::string>> text;  ///< optional, same shape as values
-  double value_min = 0.0;                    ///< drawn red
-  double value_max = 1.0;                    ///< drawn green
+  double value_min = 0.0;                      ///< drawn red
+  double value_max = 1.0;                      ///< drawn green
 };
 
 /// Writes the heat map to `path` (".png" or ".svg"), atomically. Throws std::runtime_error

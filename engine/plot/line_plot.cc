@@ -2,6 +2,8 @@
 
 #include <plplot/plplot.h>
 
+#include "engine/plot/plot_output.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,8 +12,6 @@
 namespace vtr {
 
 void write_line_plot(const LinePlot& plot, const std::string& path, int width_px, int height_px) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext != ".png" && ext != ".svg") throw std::runtime_error(path + ": plots are .png or .svg");
   double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
   for (const PlotSeries& s : plot.series) {
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
@@ -27,12 +27,7 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   if (plot.y_from_zero) y_min = std::min(y_min, 0.0);
   if (!plot.y_from_zero && y_max > y_min) y_min -= 0.04 * (y_max - y_min);
   y_max = y_max > y_min ? y_min + 1.08 * (y_max - y_min) : y_min + 1;
-  const std::string partial = path + ".partial";
-  plsdev(ext == ".png" ? "pngcairo" : "svgcairo");
-  plsfnam(partial.c_str());
-  const std::string geometry = std::to_string(width_px) + "x" + std::to_string(height_px);
-  plsetopt("geometry", geometry.c_str());
-  plscolbg(255, 255, 255);
+  const std::string partial = begin_plot_output(path, width_px, height_px);
   plinit();
   plscol0(15, 0, 0, 0);
   plcol0(15);
@@ -70,12 +65,12 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   const auto count = static_cast<PLINT>(plot.series.size());
   pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
            PL_POSITION_RIGHT | (plot.legend_bottom ? PL_POSITION_BOTTOM : PL_POSITION_TOP) |
-               PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 15, 1, 0,
-           0, count, opts.data(), 1.0, 1.0, 2.0, 1.0, colours.data(), texts.data(), nullptr,
-           nullptr, nullptr, nullptr, colours.data(), line_styles.data(), widths.data(),
-           marker_colours.data(), marker_scales.data(), marker_counts.data(), symbols.data());
-  plend();
-  std::filesystem::rename(partial, path);
+               PL_POSITION_INSIDE,
+           0.02, 0.02, 0.1, 0, 15, 1, 0, 0, count, opts.data(), 1.0, 1.0, 2.0, 1.0, colours.data(),
+           texts.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), line_styles.data(),
+           widths.data(), marker_colours.data(), marker_scales.data(), marker_counts.data(),
+           symbols.data());
+  finish_plot_output(partial, path);
 }
 
 }  // namespace vtr

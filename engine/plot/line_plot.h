@@ -22,8 +22,8 @@ struct LinePlot {
   std::string x_label;  ///< with unit, e.g. "range (m)"
   std::string y_label;
   std::vector<PlotSeries> series;
-  bool equal_axes = false;  ///< one metre on x is as long as one on y (maps, trajectories)
-  bool y_from_zero = true;  ///< the y range includes 0
+  bool equal_axes = false;     ///< one metre on x is as long as one on y (maps, trajectories)
+  bool y_from_zero = true;     ///< the y range includes 0
   bool legend_bottom = false;  ///< legend in the lower right corner instead of the upper right
 };
 

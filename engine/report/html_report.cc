@@ -54,11 +54,20 @@ std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -74,15 +83,16 @@ std::string base64_encode(const std::string& bytes) {
     std::uint32_t v = 0;
     for (std::size_t k = 0; k < 3; ++k)
       v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k)
-      out += k <= n ? alphabet[(v >> (18 - 6 * k)) & 63u] : '=';
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? alphabet[(v >> (18 - 6 * k)) & 63u] : '=';
   }
   return out;
 }
 
 HtmlReport::HtmlReport(std::string title) : title_(std::move(title)) {}
 
-void HtmlReport::heading(const std::string& text) { body_ += "<h2>" + html_escape(text) + "</h2>\n"; }
+void HtmlReport::heading(const std::string& text) {
+  body_ += "<h2>" + html_escape(text) + "</h2>\n";
+}
 
 void HtmlReport::paragraph(const std::string& text) {
   body_ += "<p>" + html_escape(text) + "</p>\n";
@@ -92,8 +102,7 @@ void HtmlReport::figure(const std::string& png_path, const std::string& caption,
                         const std::string& svg_name) {
   body_ += "<figure><img alt=\"" + html_escape(caption) + "\" src=\"data:image/png;base64," +
            base64_encode(read_bytes(png_path)) + "\"><figcaption>" + html_escape(caption);
-  if (!svg_name.empty())
-    body_ += " (<a href=\"" + html_escape(svg_name) + "\">SVG</a>)";
+  if (!svg_name.empty()) body_ += " (<a href=\"" + html_escape(svg_name) + "\">SVG</a>)";
   body_ += "</figcaption></figure>\n";
 }
 
@@ -105,15 +114,14 @@ void HtmlReport::image_strip(const std::vector<std::string>& png_paths,
     body_ += "<figure><img alt=\"" + html_escape(caption) + "\" src=\"data:image/png;base64," +
              base64_encode(read_bytes(png_paths[i])) + "\"><figcaption>" + html_escape(caption) +
              "</figcaption></figure>\n";
-    }
+  }
   body_ += "</div>\n";
 }
 
 void HtmlReport::table(const CsvTable& table, bool sortable) {
   body_ += "<table><thead><tr>";
   for (const std::string& name : table.header) {
-    body_ += sortable ? "<th class=\"sortable\" onclick=\"vtrSort(this)\" title=\"sort\">"
-                      : "<th>";
+    body_ += sortable ? "<th class=\"sortable\" onclick=\"vtrSort(this)\" title=\"sort\">" : "<th>";
     body_ += html_escape(name) + "</th>";
   }
   body_ += "</tr></thead><tbody>\n";

@@ -67,15 +67,18 @@ void trajectory_figures(const CsvTable& truth, const std::string& fig_dir, HtmlR
     ux = (x1[0] - x0[0]) / d, uy = (y1[0] - y0[0]) / d;
   }
   LinePlot top{"Trajectories, top view", "x (m, world)", "y (m, world)", {}, true, false, true};
-  LinePlot side{"Trajectories, side view", "along-track (m, from the first entity's start)",
-                "z (m, world)", {}, false, false};
+  LinePlot side{"Trajectories, side view",
+                "along-track (m, from the first entity's start)",
+                "z (m, world)",
+                {},
+                false,
+                false};
   for (std::size_t k = 0; k < roots.size(); ++k) {
     const std::vector<double> x = every(truth.numbers(roots[k] + ".x_m"), stride),
                               y = every(truth.numbers(roots[k] + ".y_m"), stride),
                               z = every(truth.numbers(roots[k] + ".z_m"), stride);
     std::vector<double> along(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-      along[i] = (x[i] - x0[0]) * ux + (y[i] - y0[0]) * uy;
+    for (std::size_t i = 0; i < x.size(); ++i) along[i] = (x[i] - x0[0]) * ux + (y[i] - y0[0]) * uy;
     const auto& rgb = kColours[k % kColours.size()];
     top.series.push_back({roots[k], x, y, rgb, false});
     side.series.push_back({roots[k], along, z, rgb, false});
@@ -95,22 +98,29 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
   if (est.has("centre_error_px")) {
     const std::vector<double> px = est.numbers("centre_error_px"),
                               metres = est.numbers("centre_error_m");
-    LinePlot plot{"Drogue centre error against range", "true range (m)", "centre error (px)",
+    LinePlot plot{"Drogue centre error against range",
+                  "true range (m)",
+                  "centre error (px)",
                   {{"centre error (px)", range, px, kColours[0], true}}};
     report.figure(plot_both(plot, fig_dir, "centre_error_vs_range"),
                   "Centre error in pixels against the true range, one marker per detection",
                   "report/centre_error_vs_range.svg");
-    LinePlot m{"Drogue centre error against range (metres)", "true range (m)",
-               "centre error (m)", {{"lateral centre error (m)", range, metres, kColours[2], true}}};
+    LinePlot m{"Drogue centre error against range (metres)",
+               "true range (m)",
+               "centre error (m)",
+               {{"lateral centre error (m)", range, metres, kColours[2], true}}};
     report.figure(plot_both(m, fig_dir, "centre_error_m_vs_range"),
                   "Centre error in metres (estimated 3-D centre against truth)",
                   "report/centre_error_m_vs_range.svg");
   }
   if (est.has("range_error_m")) {
-    LinePlot plot{"Range error against range", "true range (m)", "range error (m)",
-                  {{"|estimated - true range| (m)", range, est.numbers("range_error_m"),
-                    kColours[1], true}},
-                  false, false};
+    LinePlot plot{
+        "Range error against range",
+        "true range (m)",
+        "range error (m)",
+        {{"|estimated - true range| (m)", range, est.numbers("range_error_m"), kColours[1], true}},
+        false,
+        false};
     report.figure(plot_both(plot, fig_dir, "range_error_vs_range"),
                   "Absolute range error of the estimate against the true range",
                   "report/range_error_vs_range.svg");
@@ -119,8 +129,11 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
     std::vector<double> missed_t, missed_y;
     for (std::size_t i = 0; i < t.size(); ++i)
       if (!(valid[i] > 0.5)) missed_t.push_back(t[i]), missed_y.push_back(0.0);
-    LinePlot plot{"Detections over time", "time (s)", "pixels",
-                  {{"pixels above threshold", t, est.numbers("pixels_passed"), kColours[0], false}}};
+    LinePlot plot{
+        "Detections over time",
+        "time (s)",
+        "pixels",
+        {{"pixels above threshold", t, est.numbers("pixels_passed"), kColours[0], false}}};
     if (est.has("inliers"))
       plot.series.push_back({"circle-fit inliers", t, est.numbers("inliers"), kColours[2], false});
     if (!missed_t.empty())
@@ -160,10 +173,10 @@ void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
     chosen.push_back(overlays[i]);
     captions.push_back(fs::path(overlays[i]).filename().string());
   }
-  report.paragraph("Intensity with the pixels that passed the threshold, the fitted circle and "
-                   "the estimated centre (seed 000 Fig. 14 and 17), " +
-                   std::to_string(n) + " of " + std::to_string(overlays.size()) +
-                   " recorded frames.");
+  report.paragraph(
+      "Intensity with the pixels that passed the threshold, the fitted circle and "
+      "the estimated centre (seed 000 Fig. 14 and 17), " +
+      std::to_string(n) + " of " + std::to_string(overlays.size()) + " recorded frames.");
   report.image_strip(chosen, captions);
 }
 
@@ -185,8 +198,8 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
   facts.header = {"quantity", "value"};
   for (const char* key : {"outcome", "message", "sim_time_s", "steps", "wall_time_s"})
     if (summary.contains(key))
-      facts.rows.push_back({key, summary[key].is_string() ? summary[key].get<std::string>()
-                                                          : summary[key].dump()});
+      facts.rows.push_back(
+          {key, summary[key].is_string() ? summary[key].get<std::string>() : summary[key].dump()});
   for (auto it = summary["metrics"].begin(); it != summary["metrics"].end(); ++it)
     facts.rows.push_back({"metrics." + it.key(), it.value().is_string()
                                                      ? it.value().get<std::string>()

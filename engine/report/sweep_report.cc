@@ -22,7 +22,7 @@ namespace {
 // numeric axis has more than 8 distinct values (random axes).
 struct AxisLevels {
   std::vector<std::string> labels;
-  std::vector<double> centres;           ///< numeric position of each level (NaN for text)
+  std::vector<double> centres;            ///< numeric position of each level (NaN for text)
   std::vector<std::size_t> level_of_row;  ///< results row -> level
 };
 
@@ -33,9 +33,8 @@ AxisLevels axis_levels(const CsvTable& results, const std::string& axis) {
   std::vector<std::string> distinct;
   for (const std::string& v : text)
     if (std::find(distinct.begin(), distinct.end(), v) == distinct.end()) distinct.push_back(v);
-  const bool numeric = std::all_of(numbers.begin(), numbers.end(), [](double v) {
-    return std::isfinite(v);
-  });
+  const bool numeric =
+      std::all_of(numbers.begin(), numbers.end(), [](double v) { return std::isfinite(v); });
   if (numeric && distinct.size() > 8) {
     const double lo = *std::min_element(numbers.begin(), numbers.end());
     const double hi = *std::max_element(numbers.begin(), numbers.end());
@@ -48,13 +47,14 @@ AxisLevels axis_levels(const CsvTable& results, const std::string& axis) {
       levels.centres.push_back(lo + (b + 0.5) * width);
     }
     for (double v : numbers)
-      levels.level_of_row.push_back(static_cast<std::size_t>(
-          std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1)));
+      levels.level_of_row.push_back(
+          static_cast<std::size_t>(std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1)));
     return levels;
   }
   if (numeric) {
-    std::sort(distinct.begin(), distinct.end(),
-              [](const std::string& a, const std::string& b) { return std::stod(a) < std::stod(b); });
+    std::sort(distinct.begin(), distinct.end(), [](const std::string& a, const std::string& b) {
+      return std::stod(a) < std::stod(b);
+    });
   }
   levels.labels = distinct;
   for (const std::string& v : distinct) levels.centres.push_back(numeric ? std::stod(v) : NAN);
@@ -93,10 +93,10 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
       results.text(has_column ? options.success_column : "status");
   for (const std::string& v : verdict)
     success.push_back(has_column ? v == options.success_value : v == "ok");
-  const std::string success_text = has_column
-                                       ? options.success_column + " = " + options.success_value
-                                       : "status = ok";
-  std::size_t successes = static_cast<std::size_t>(std::count(success.begin(), success.end(), true));
+  const std::string success_text =
+      has_column ? options.success_column + " = " + options.success_value : "status = ok";
+  std::size_t successes =
+      static_cast<std::size_t>(std::count(success.begin(), success.end(), true));
 
   HtmlReport report("vtr sweep report: " + plan.spec.name);
   report.paragraph(std::to_string(results.rows.size()) + " of " + std::to_string(plan.runs.size()) +
@@ -159,10 +159,10 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
     write_heat_map(map, fig_dir + "/success_heat_map.svg");
     write_heat_map(map, fig_dir + "/success_heat_map.png");
     report.heading("Success over " + x_axis + " and " + y_axis);
-    report.figure(fig_dir + "/success_heat_map.png",
-                  "Share of runs with " + success_text +
-                      " in each cell, over every other axis and seed",
-                  "report/success_heat_map.svg");
+    report.figure(
+        fig_dir + "/success_heat_map.png",
+        "Share of runs with " + success_text + " in each cell, over every other axis and seed",
+        "report/success_heat_map.svg");
     report.table(cells, true);
   }
 
@@ -181,7 +181,9 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
       }
       for (std::size_t k = 0; k < levels.labels.size(); ++k)
         if (n[k] > 0) mean_x.push_back(levels.centres[k]), mean_y.push_back(sum[k] / n[k]);
-      LinePlot plot{options.error_metric + " against " + axis, axis, options.error_metric,
+      LinePlot plot{options.error_metric + " against " + axis,
+                    axis,
+                    options.error_metric,
                     {{"each run", x, error, {120, 120, 120}, true},
                      {"mean", mean_x, mean_y, {214, 39, 40}, false}}};
       const std::string name = "error_vs_axis_" + std::to_string(a);

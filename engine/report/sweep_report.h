@@ -8,8 +8,8 @@ namespace vtr {
 
 /// What to draw.
 struct SweepReportOptions {
-  std::string x_axis;              ///< heat-map columns: an axis path; empty = the first axis
-  std::string y_axis;              ///< heat-map rows: an axis path; empty = the second axis
+  std::string x_axis;  ///< heat-map columns: an axis path; empty = the first axis
+  std::string y_axis;  ///< heat-map rows: an axis path; empty = the second axis
   std::string success_column = "outcome";  ///< results column that says whether a run succeeded
   std::string success_value = "captured";  ///< ... and the value that means success
   std::string error_metric = "center_error_px_mean";  ///< metric drawn against each parameter

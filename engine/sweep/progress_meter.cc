@@ -33,7 +33,8 @@ std::string ProgressMeter::describe(std::uint64_t done, std::uint64_t total,
   char text[160];
   std::snprintf(text, sizeof text, "%llu/%llu %s, %.2f %s/s, ETA %s",
                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                label.c_str(), rate, label.c_str(), done >= total ? "0s" : duration_text(eta).c_str());
+                label.c_str(), rate, label.c_str(),
+                done >= total ? "0s" : duration_text(eta).c_str());
   return text;
 }
 

@@ -27,8 +27,8 @@ pid_t start_run(const SweepPlan& plan, const SweepRun& run, const SweepOptions& 
   std::error_code ec;
   std::filesystem::remove_all(run_dir, ec);  // an incomplete run starts over from nothing
   std::filesystem::create_directories(run_dir);
-  std::vector<std::string> args = {options.vtr_binary, "run", plan.spec.scenario_path,
-                                   "--out", run_dir};
+  std::vector<std::string> args = {options.vtr_binary, "run", plan.spec.scenario_path, "--out",
+                                   run_dir};
   if (run.seed) args.insert(args.end(), {"--seed", std::to_string(*run.seed)});
   for (const std::string& setting : run.overrides(plan.spec))
     args.insert(args.end(), {"--set", setting});
@@ -116,15 +116,17 @@ SweepTally execute_sweep(const SweepPlan& plan, const SweepOptions& options) {
       ++tally.ran;
     } else if (!asked_to_stop) {
       ++tally.failed;
-      std::cerr << "vtr sweep: run " << run.index << " (" << run.dir()
-                << ") did not finish; see " << options.sweep_dir << "/" << run.dir()
-                << "/vtr.log\n";
+      const std::string how = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                                : "signal " + std::to_string(WTERMSIG(status));
+      std::cerr << "vtr sweep: run " << run.index << " (" << run.dir() << ") did not finish ("
+                << how << "); see " << options.sweep_dir << "/" << run.dir() << "/vtr.log\n";
     }
     meter.update(tally.skipped + tally.ran, note());
   }
   meter.finish();
-  write_file_atomic(options.sweep_dir + "/" + shard_results_name(options.shard, options.shard_count),
-                    csv_text(sweep_results(plan, options.sweep_dir, shard_runs)));
+  write_file_atomic(
+      options.sweep_dir + "/" + shard_results_name(options.shard, options.shard_count),
+      csv_text(sweep_results(plan, options.sweep_dir, shard_runs)));
   return tally;
 }
 

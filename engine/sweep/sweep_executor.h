@@ -10,23 +10,23 @@ namespace vtr {
 
 /// How to run a sweep.
 struct SweepOptions {
-  std::string sweep_dir;       ///< output directory (runs/ID below it)
-  std::string vtr_binary;      ///< the `vtr` executable that runs each run
-  int jobs = 1;                ///< runs in parallel (processes)
-  int shard = 1;               ///< this shard, 1-based
-  int shard_count = 1;         ///< shards in all
-  bool progress_bar = false;   ///< draw a bar (stderr is a TTY) instead of plain lines
+  std::string sweep_dir;                    ///< output directory (runs/ID below it)
+  std::string vtr_binary;                   ///< the `vtr` executable that runs each run
+  int jobs = 1;                             ///< runs in parallel (processes)
+  int shard = 1;                            ///< this shard, 1-based
+  int shard_count = 1;                      ///< shards in all
+  bool progress_bar = false;                ///< draw a bar (stderr is a TTY) instead of plain lines
   const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: stop starting runs,
                                             ///< ask running ones to stop, wait for them
 };
 
 /// What happened.
 struct SweepTally {
-  std::size_t in_shard = 0;     ///< runs of this shard
-  std::size_t skipped = 0;      ///< already complete before this call
-  std::size_t ran = 0;          ///< completed by this call
-  std::size_t failed = 0;       ///< runs that ended without a complete summary (see their vtr.log)
-  bool interrupted = false;     ///< stopped by the stop flag
+  std::size_t in_shard = 0;  ///< runs of this shard
+  std::size_t skipped = 0;   ///< already complete before this call
+  std::size_t ran = 0;       ///< completed by this call
+  std::size_t failed = 0;    ///< runs that ended without a complete summary (see their vtr.log)
+  bool interrupted = false;  ///< stopped by the stop flag
 };
 
 /// Runs every incomplete run of the shard. A run counts as done only when its summary.json is

@@ -20,7 +20,8 @@ std::vector<std::string> parse_set(const ConfigNode& node) {
     return set;
   }
   node.expect_map();
-  for (const auto& [path, value] : node.entries()) set.push_back(path + "=" + yaml_text(value.yaml()));
+  for (const auto& [path, value] : node.entries())
+    set.push_back(path + "=" + yaml_text(value.yaml()));
   return set;
 }
 
@@ -96,9 +97,9 @@ SweepSpec load_sweep_file(const std::string& path) {
   if (!in || std::filesystem::is_directory(path, ec)) {
     SourceLocation loc;
     loc.file = path;
-    throw InputError(loc, "",
-                     std::filesystem::exists(path, ec) ? "cannot read the sweep file"
-                                                       : "sweep file not found");
+    throw InputError(
+        loc, "",
+        std::filesystem::exists(path, ec) ? "cannot read the sweep file" : "sweep file not found");
   }
   std::stringstream buffer;
   buffer << in.rdbuf();

@@ -11,16 +11,16 @@ namespace vtr {
 
 /// A parsed sweep file. Nothing is expanded yet.
 struct SweepSpec {
-  std::string name;                    ///< names the sweep (results, report titles)
-  std::string file;                    ///< the sweep file as given
-  std::string scenario;                ///< base scenario as written (relative to the sweep file)
-  std::string scenario_path;           ///< base scenario file, absolute
-  std::vector<std::string> set;        ///< fixed overrides "PATH=VALUE", applied before the axes
-  std::vector<GridAxis> grid;          ///< crossed with each other, in file order
-  std::uint64_t random_samples = 0;    ///< points drawn jointly over random_axes (0 = none)
-  std::uint64_t random_seed = 1;       ///< seed of the sampled values (not of the runs)
-  std::vector<RandomAxis> random_axes; ///< sampled together, one value per axis per sample
-  std::vector<std::uint64_t> seeds;    ///< run seeds; empty = the scenario's own seed
+  std::string name;                     ///< names the sweep (results, report titles)
+  std::string file;                     ///< the sweep file as given
+  std::string scenario;                 ///< base scenario as written (relative to the sweep file)
+  std::string scenario_path;            ///< base scenario file, absolute
+  std::vector<std::string> set;         ///< fixed overrides "PATH=VALUE", applied before the axes
+  std::vector<GridAxis> grid;           ///< crossed with each other, in file order
+  std::uint64_t random_samples = 0;     ///< points drawn jointly over random_axes (0 = none)
+  std::uint64_t random_seed = 1;        ///< seed of the sampled values (not of the runs)
+  std::vector<RandomAxis> random_axes;  ///< sampled together, one value per axis per sample
+  std::vector<std::uint64_t> seeds;     ///< run seeds; empty = the scenario's own seed
 };
 
 /// Reads and checks a sweep file. Throws InputError naming the file, line:column and key.

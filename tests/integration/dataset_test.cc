@@ -40,7 +40,8 @@ std::vector<std::uint32_t> read_npy_u32(const std::string& path, int& rows, int&
       static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
   const std::string header = bytes.substr(10, header_length);
   EXPECT_NE(header.find("'descr': '<u4'"), std::string::npos) << header;
-  EXPECT_EQ(std::sscanf(header.c_str() + header.find("'shape': (") + 10, "%d, %d", &rows, &cols), 2);
+  EXPECT_EQ(std::sscanf(header.c_str() + header.find("'shape': (") + 10, "%d, %d", &rows, &cols),
+            2);
   std::vector<std::uint32_t> values(static_cast<std::size_t>(rows) * cols);
   EXPECT_EQ(bytes.size(), 10 + header_length + values.size() * 4);
   std::memcpy(values.data(), bytes.data() + 10 + header_length, values.size() * 4);
@@ -56,10 +57,10 @@ TEST(Dataset, LabelsAgreeWithTheFramesAndTheCardDescribesThem) {
             0);
   EXPECT_EQ(out, dir + "\n");
   const std::string card = test::read_file(dir + "/README.md");
-  for (const char* needle : {"# Dataset: ground_test_fov30", "| root seed | 3 ", "| samples | 8 |",
-                             "x right, y down, z forward", "samples/NNNNNN_range.npy",
-                             "samples/NNNNNN_object_id.npy", "\"fov_deg\"", "ring_radii_px",
-                             "every 25 sensor frame(s)"})
+  for (const char* needle :
+       {"# Dataset: ground_test_fov30", "| root seed | 3 ", "| samples | 8 |",
+        "x right, y down, z forward", "samples/NNNNNN_range.npy", "samples/NNNNNN_object_id.npy",
+        "\"fov_deg\"", "ring_radii_px", "every 25 sensor frame(s)"})
     EXPECT_NE(card.find(needle), std::string::npos) << needle;
   const CsvTable index = read_csv_file(dir + "/samples.csv");
   ASSERT_EQ(index.rows.size(), 8u);
@@ -67,7 +68,7 @@ TEST(Dataset, LabelsAgreeWithTheFramesAndTheCardDescribesThem) {
             (std::vector<std::string>{"0", "25", "50", "75", "100", "125", "150", "175"}));
   const CsvTable splits = read_csv_file(dir + "/splits.csv");
   EXPECT_EQ(splits.text("split"), (std::vector<std::string>{"train", "train", "train", "train",
-                                                             "train", "train", "val", "test"}));
+                                                            "train", "train", "val", "test"}));
   const auto objects = nlohmann::json::parse(test::read_file(dir + "/objects.json"));
 
   for (int s = 0; s < 8; ++s) {
@@ -121,11 +122,12 @@ TEST(Dataset, LabelsAgreeWithTheFramesAndTheCardDescribesThem) {
 
     // The point cloud holds exactly the valid returns of the range image.
     std::vector<float> range;
-    ASSERT_TRUE(parse_npy_float32(test::read_file(sample_file(dir, s, "_range.npy")), range, rows,
-                                  cols));
+    ASSERT_TRUE(
+        parse_npy_float32(test::read_file(sample_file(dir, s, "_range.npy")), range, rows, cols));
     const std::size_t valid = static_cast<std::size_t>(
         std::count_if(range.begin(), range.end(), [](float v) { return std::isfinite(v); }));
-    EXPECT_NE(test::read_file(sample_file(dir, s, ".pcd")).find("\nPOINTS " + std::to_string(valid) + "\n"),
+    EXPECT_NE(test::read_file(sample_file(dir, s, ".pcd"))
+                  .find("\nPOINTS " + std::to_string(valid) + "\n"),
               std::string::npos);
   }
 
@@ -171,7 +173,8 @@ TEST(Dataset, RandomisesEveryEpisodeThroughSweepAxes) {
     const std::string sigma = index.text("sensors.lidar.noise.range_sigma_m")[s];
     EXPECT_TRUE(sigma == "0" || sigma == "0.1") << sigma;
     const nlohmann::json l = labels(dir, s);
-    EXPECT_EQ(l["randomised"]["entities.drogue.pose.xyz_m.2"], index.text("entities.drogue.pose.xyz_m.2")[s]);
+    EXPECT_EQ(l["randomised"]["entities.drogue.pose.xyz_m.2"],
+              index.text("entities.drogue.pose.xyz_m.2")[s]);
     // The episode ran with the drawn height: the drogue's start z in its resolved scenario.
     char episode[32];
     std::snprintf(episode, sizeof episode, "/episodes/%04d", s);
@@ -179,7 +182,8 @@ TEST(Dataset, RandomisesEveryEpisodeThroughSweepAxes) {
     EXPECT_NE(resolved.find(index.text("entities.drogue.pose.xyz_m.2")[s].substr(0, 8)),
               std::string::npos);
   }
-  EXPECT_NE(test::read_file(dir + "/README.md").find("`entities.drogue.pose.xyz_m.2` | uniform [0.8, 1.3)"),
+  EXPECT_NE(test::read_file(dir + "/README.md")
+                .find("`entities.drogue.pose.xyz_m.2` | uniform [0.8, 1.3)"),
             std::string::npos);
 }
 
@@ -204,7 +208,8 @@ TEST(Dataset, DrogueOnTheImageEdgeIsHalfVisible) {
   } rings[2] = {{0.0, 0.3429, 0.3429 - 0.1016}, {0.3, 0.15, 0.15 - 0.1016}};
   double expected = 0.0;
   for (const auto& ring : rings) {
-    const Eigen::Vector3d c = Eigen::Vector3d(t[0], t[1], t[2]) + R * Eigen::Vector3d(ring.offset_m, 0, 0);
+    const Eigen::Vector3d c =
+        Eigen::Vector3d(t[0], t[1], t[2]) + R * Eigen::Vector3d(ring.offset_m, 0, 0);
     const double u = K[0] * c.x() / c.z() + K[2];
     const double r = K[0] * 0.5 * (ring.outer_m + ring.inner_m) / c.z();
     expected += 0.5 * std::acos(std::clamp((u - 128.0) / r, -1.0, 1.0)) / M_PI;
@@ -219,17 +224,18 @@ TEST(Dataset, BadInputExitsTwo) {
   const std::string root = test::make_temp_dir("dataset-bad");
   std::ofstream(root + "/axes.yaml") << "axes:\n  sensors.lidar.fov_deg: {uniform: [40, 10]}\n";
   std::string err;
-  EXPECT_EQ(test::run_shell(kVtr + " dataset ground_test_fov30 --out " + root +
-                                "/d --randomize " + root + "/axes.yaml 2>&1 >/dev/null",
+  EXPECT_EQ(test::run_shell(kVtr + " dataset ground_test_fov30 --out " + root + "/d --randomize " +
+                                root + "/axes.yaml 2>&1 >/dev/null",
                             &err),
             2);
-  EXPECT_NE(err.find(root + "/axes.yaml:2:36: axes.sensors.lidar.fov_deg.uniform: expected [low, high]"),
-            std::string::npos)
+  EXPECT_NE(
+      err.find(root + "/axes.yaml:2:36: axes.sensors.lidar.fov_deg.uniform: expected [low, high]"),
+      std::string::npos)
       << err;
-  EXPECT_EQ(test::run_shell(kVtr + " dataset ground_test_fov30 --out " + root +
-                                " --frames 1 2>&1 >/dev/null",
-                            &err),
-            2);
+  EXPECT_EQ(
+      test::run_shell(
+          kVtr + " dataset ground_test_fov30 --out " + root + " --frames 1 2>&1 >/dev/null", &err),
+      2);
   EXPECT_NE(err.find("is not empty"), std::string::npos) << err;
   EXPECT_EQ(test::run_shell(kVtr + " dataset ground_test_fov30 --out " + root +
                                 "/e --sensor camera 2>&1 >/dev/null",

@@ -105,17 +105,16 @@ TEST(Report, SweepReportHasHeatMapErrorPlotsAndSortableTable) {
                           std::sregex_iterator()),
             4);
   const std::string results = test::read_file(dir + "/s/results.csv");
-  const std::size_t results_columns =
-      1 + count_of(results.substr(0, results.find('\n')), ",");
+  const std::size_t results_columns = 1 + count_of(results.substr(0, results.find('\n')), ",");
   EXPECT_EQ(count_of(html, "onclick=\"vtrSort(this)\""), 5u + results_columns)
       << "cells table (5 columns) + the results table";
   EXPECT_EQ(count_of(html, "<tr><td>"), 4u + 8u) << "4 cells + 8 runs";
   EXPECT_EQ(check_in_chromium(dir + "/s/report.html"), "");
 
   std::string err;
-  EXPECT_EQ(test::run_shell(kVtr + " report " + dir + "/s --axes nope,sensors.lidar.fov_deg 2>&1",
-                            &err),
-            2);
+  EXPECT_EQ(
+      test::run_shell(kVtr + " report " + dir + "/s --axes nope,sensors.lidar.fov_deg 2>&1", &err),
+      2);
   EXPECT_NE(err.find("no sweep axis 'nope'"), std::string::npos) << err;
   EXPECT_EQ(test::run_shell(kVtr + " report " + dir + " 2>&1", &err), 2);
   EXPECT_NE(err.find("neither a run directory"), std::string::npos) << err;

@@ -54,14 +54,14 @@ TEST(Sweep, WritesOneRowPerRunWithParamsAndMetricsAndIsIndependentOfJobs) {
   const std::string dir = test::make_temp_dir("sweep-jobs");
   const std::string sweep = write_sweep(dir, 2.0);
   std::string out, err;
-  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j1 --jobs 1 2>" + dir +
-                                "/err1.txt",
-                            &out),
-            0)
+  ASSERT_EQ(
+      test::run_shell(
+          kVtr + " sweep " + sweep + " --out " + dir + "/j1 --jobs 1 2>" + dir + "/err1.txt", &out),
+      0)
       << test::read_file(dir + "/err1.txt");
   EXPECT_EQ(out, dir + "/j1/results.csv\n");
-  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j2 --jobs 2 2>/dev/null"),
-            0);
+  ASSERT_EQ(
+      test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j2 --jobs 2 2>/dev/null"), 0);
   const CsvTable one = deterministic_part(dir + "/j1/results.csv");
   const CsvTable two = deterministic_part(dir + "/j2/results.csv");
   ASSERT_EQ(one.rows.size(), 6u);
@@ -86,9 +86,9 @@ TEST(Sweep, WritesOneRowPerRunWithParamsAndMetricsAndIsIndependentOfJobs) {
 
   // Again: everything is already done, nothing reruns.
   std::string again;
-  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j1 2>&1 >/dev/null",
-                            &again),
-            0);
+  ASSERT_EQ(
+      test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/j1 2>&1 >/dev/null", &again),
+      0);
   EXPECT_NE(again.find("0 ran, 6 already done"), std::string::npos) << again;
 }
 
@@ -102,23 +102,39 @@ TEST(Sweep, ShardsCollectedGiveTheUnshardedResult) {
                                   "/3 --out " + dir + "/s" + std::to_string(shard) + " 2>/dev/null",
                               &out),
               0);
-    EXPECT_EQ(out, dir + "/s" + std::to_string(shard) + "/results.shard-" +
-                       std::to_string(shard) + "-of-3.csv\n");
+    EXPECT_EQ(out, dir + "/s" + std::to_string(shard) + "/results.shard-" + std::to_string(shard) +
+                       "-of-3.csv\n");
     EXPECT_EQ(read_csv_file(dir + "/s" + std::to_string(shard) + "/results.shard-" +
                             std::to_string(shard) + "-of-3.csv")
                   .rows.size(),
               2u);
   }
   std::string out;
-  ASSERT_EQ(test::run_shell(kVtr + " collect " + dir + "/s1 " + dir + "/s2 " + dir +
-                                "/s3 2>/dev/null",
-                            &out),
+  ASSERT_EQ(test::run_shell(
+                kVtr + " collect " + dir + "/s1 " + dir + "/s2 " + dir + "/s3 2>/dev/null", &out),
             0);
   EXPECT_EQ(out, dir + "/s1/results.csv\n");
   const CsvTable merged = deterministic_part(dir + "/s1/results.csv");
   const CsvTable whole = deterministic_part(dir + "/all/results.csv");
   EXPECT_EQ(merged.header, whole.header);
   EXPECT_EQ(merged.rows, whole.rows);
+}
+
+TEST(Sweep, SlurmArrayScriptRunsItsShardIntoTheSharedDirectory) {
+  const std::string dir = test::make_temp_dir("sweep-slurm");
+  const std::string sweep = write_sweep(dir, 2.0);
+  // What SLURM sets for the tasks of `sbatch --array=1-3`.
+  for (int task = 1; task <= 3; ++task) {
+    ASSERT_EQ(
+        test::run_shell("VTR=" + kVtr + " SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+                        " SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 SLURM_CPUS_PER_TASK=1 "
+                        "bash " VTR_SOURCE_DIR "/scripts/slurm/vtr_sweep_array.sbatch " +
+                        sweep + " " + dir + "/shared >/dev/null 2>&1"),
+        0);
+    EXPECT_TRUE(fs::exists(dir + "/shared/results.shard-" + std::to_string(task) + "-of-3.csv"));
+  }
+  ASSERT_EQ(test::run_shell(kVtr + " collect " + dir + "/shared >/dev/null 2>&1"), 0);
+  EXPECT_EQ(read_csv_file(dir + "/shared/results.csv").rows.size(), 6u);
 }
 
 TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
@@ -160,10 +176,10 @@ TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
   EXPECT_EQ(read_csv_file(sweep_dir + "/results.csv").rows.size(), finished.size());
 
   std::string log;
-  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --jobs 2 --out " + sweep_dir +
-                                " 2>&1 >/dev/null",
-                            &log),
-            0);
+  ASSERT_EQ(
+      test::run_shell(
+          kVtr + " sweep " + sweep + " --jobs 2 --out " + sweep_dir + " 2>&1 >/dev/null", &log),
+      0);
   EXPECT_NE(log.find(std::to_string(12 - finished.size()) + " ran, " +
                      std::to_string(finished.size()) + " already done"),
             std::string::npos)
@@ -193,20 +209,19 @@ TEST(Sweep, BadSweepFilesAndBadAxesExitTwoWithFileAndLine) {
       << err;
   // A path the scenario does not have: named at the axis's line of the sweep file.
   write_sweep(dir, 2.0, "[30, 45]", 1);
-  std::ofstream(dir + "/sweep.yaml", std::ios::app) << "random:\n  samples: 2\n  axes:\n"
-                                                       "    sensors.lidar.fov_dgr: {uniform: [10, 40]}\n";
-  EXPECT_EQ(test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --out " + dir +
-                                "/o 2>&1 >/dev/null",
-                            &err),
+  std::ofstream(dir + "/sweep.yaml", std::ios::app)
+      << "random:\n  samples: 2\n  axes:\n"
+         "    sensors.lidar.fov_dgr: {uniform: [10, 40]}\n";
+  EXPECT_EQ(test::run_shell(
+                kVtr + " sweep " + dir + "/sweep.yaml --out " + dir + "/o 2>&1 >/dev/null", &err),
             2);
   EXPECT_NE(err.find(dir + "/sweep.yaml:10:28: random.axes.sensors.lidar.fov_dgr: run 0"),
             std::string::npos)
       << err;
   EXPECT_NE(err.find("unknown key 'fov_dgr' (did you mean 'fov_deg'?)"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir + "/o/runs"));
-  EXPECT_EQ(test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --shard 4/3 2>&1 >/dev/null",
-                            &err),
-            2);
+  EXPECT_EQ(
+      test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --shard 4/3 2>&1 >/dev/null", &err), 2);
   EXPECT_NE(err.find("--shard: needs 1 <= I <= N"), std::string::npos) << err;
 }
 

@@ -32,9 +32,9 @@ random:
 seeds: 5
 )"));
   ASSERT_EQ(plan.runs.size(), 3u * 2u * 4u * 5u);
-  EXPECT_EQ(plan.axes, (std::vector<std::string>{"sensors.lidar.fov_deg",
-                                                 "sensors.lidar.noise.range_sigma_m",
-                                                 "entities.drogue.params.motion_amplitude_m"}));
+  EXPECT_EQ(plan.axes,
+            (std::vector<std::string>{"sensors.lidar.fov_deg", "sensors.lidar.noise.range_sigma_m",
+                                      "entities.drogue.params.motion_amplitude_m"}));
   // Seeds vary fastest, then samples, then the last grid axis.
   EXPECT_EQ(*plan.runs[0].seed, 1u);
   EXPECT_EQ(*plan.runs[4].seed, 5u);
@@ -97,8 +97,8 @@ TEST(SweepPlan, RunIdsAreStableAcrossVersionsAndIgnoreOverrideOrder) {
   // was computed outside vtr (Python) from the documented canonical text
   // "vtr-run-v1\nscenario=../ground_test_fov30.yaml\nset duration_s=90\n"
   // "set sensors.lidar.fov_deg=9\nseed=3\n": FNV-1a 64, then the SplitMix64 finaliser.
-  const std::string pinned = sweep_run_id("../ground_test_fov30.yaml",
-                                          {"duration_s=90", "sensors.lidar.fov_deg=9"}, 3);
+  const std::string pinned =
+      sweep_run_id("../ground_test_fov30.yaml", {"duration_s=90", "sensors.lidar.fov_deg=9"}, 3);
   EXPECT_EQ(pinned, "f7897c8f7d1573d1");
   EXPECT_EQ(pinned, sweep_run_id("../ground_test_fov30.yaml",
                                  {"sensors.lidar.fov_deg=9", "duration_s=90"}, 3));
@@ -113,7 +113,8 @@ TEST(SweepPlan, RunIdsAreStableAcrossVersionsAndIgnoreOverrideOrder) {
 
 TEST(SweepPlan, AddingAnAxisValueKeepsTheIdsOfExistingRuns) {
   const std::string head = "name: t\nscenario: ../ground_test_fov30.yaml\ngrid:\n";
-  const SweepPlan small = plan_sweep(spec_from(head + "  sensors.lidar.fov_deg: [9, 30]\nseeds: 2\n"));
+  const SweepPlan small =
+      plan_sweep(spec_from(head + "  sensors.lidar.fov_deg: [9, 30]\nseeds: 2\n"));
   const SweepPlan large =
       plan_sweep(spec_from(head + "  sensors.lidar.fov_deg: [9, 30, 45]\nseeds: 3\n"));
   std::set<std::string> large_ids;

@@ -64,9 +64,10 @@ TEST(SweepSpec, BadFilesNameTheLineAndKey) {
             std::string::npos);
   EXPECT_NE(error_of("scenario: ../ground_test_fov30.yaml\n").find("missing required key 'name'"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "grid: {a.b: [1]}\nrandom: {samples: 2, axes: {a.b: {uniform: [0, 1]}}}\n")
-                .find("also a grid axis"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "grid: {a.b: [1]}\nrandom: {samples: 2, axes: {a.b: {uniform: [0, 1]}}}\n")
+          .find("also a grid axis"),
+      std::string::npos);
   EXPECT_NE(error_of("name: [t\n").find("bad_sweep.yaml:"), std::string::npos);
 }
 
