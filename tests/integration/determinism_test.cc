@@ -34,6 +34,18 @@ void expect_identical_runs(const std::string& scenario_arg, const std::string& t
   if (std::filesystem::exists(a + "/estimates.csv")) {  // pipelines: estimates and commands too
     EXPECT_TRUE(test::read_file(a + "/estimates.csv") == test::read_file(b + "/estimates.csv"));
   }
+  // Recorded sensor frames (npy, PNG, PCD, overlays, index, meta) too, file by file.
+  if (std::filesystem::exists(a + "/frames")) {
+    std::size_t files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(a + "/frames")) {
+      if (!entry.is_regular_file()) continue;
+      const std::string relative = std::filesystem::relative(entry.path(), a).string();
+      EXPECT_TRUE(test::read_file(entry.path().string()) == test::read_file(b + "/" + relative))
+          << relative << " differs";
+      ++files;
+    }
+    EXPECT_GT(files, 10u);
+  }
   EXPECT_EQ(summary_without_wall_clock(a), summary_without_wall_clock(b));
   EXPECT_EQ(summary_without_wall_clock(a)["seed"], 11);
 }

@@ -3,6 +3,9 @@
 // captures; the 9 deg, 1 %-energy run sees only the tape, loses part of the ring out of the
 // narrow view near the end, corrects, and captures too (Sec. 3.6, Fig. 14c).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include <sstream>
@@ -117,7 +120,8 @@ TEST(GroundTest, Fov9SeesOnlyTheTapeLosesPartOfTheRingAndStillCaptures) {
 TEST(GroundTest, EstimatesCsvAndOverlaysAreWritten) {
   const ShippedRun run =
       run_shipped("ground_test_fov30", 1,
-                  {"duration_s=0.2", "sensors.lidar.record=true", "record.overlay=true"});
+                  {"duration_s=0.2", "sensors.lidar.record=true", "sensors.lidar.record_every=1",
+                   "record.overlay=true"});
   auto csv = read_csv(run.dir + "/estimates.csv");
   ASSERT_EQ(csv["t_s"].size(), 6u);  // frames at 0, 0.04, ..., 0.2 s
   EXPECT_EQ(csv["phase"][0], "trail");
@@ -129,6 +133,20 @@ TEST(GroundTest, EstimatesCsvAndOverlaysAreWritten) {
     EXPECT_EQ(png.substr(1, 3), "PNG");
   }
   EXPECT_EQ(run.summary.metrics["outcome"], "timeout");  // 0.2 s is far too short to close in
+}
+
+TEST(GroundTest, ShippedScenarioRecordsEveryFiftiethFrameWithItsOverlay) {
+  const ShippedRun run = run_shipped("ground_test_fov30", 1, {"duration_s=2.04"});  // frames 0-51
+  const std::string frames = run.dir + "/frames/lidar/";
+  for (const char* stem : {"000000", "000050"}) {
+    EXPECT_TRUE(std::filesystem::exists(frames + stem + "_overlay.png")) << stem;
+    EXPECT_TRUE(std::filesystem::exists(frames + stem + "_range.npy")) << stem;
+  }
+  for (const char* stem : {"000001", "000049", "000051"})
+    EXPECT_FALSE(std::filesystem::exists(frames + stem + "_range.npy")) << stem;
+  const std::string index = test::read_file(frames + "index.csv");
+  EXPECT_EQ(std::count(index.begin(), index.end(), '\n'), 3) << index;  // header + 2 frames
+  EXPECT_EQ(run.summary.frames["lidar"], 52);
 }
 
 }  // namespace
