@@ -84,3 +84,4 @@ vtr_test(report_test integration/report_test.cc LIBS vtr_test_support LABELS "in
 add_dependencies(report_test vtr)
 vtr_test(dataset_test integration/dataset_test.cc LIBS vtr_test_support LABELS "integration;render")
 add_dependencies(dataset_test vtr)
+vtr_test(progress_meter_test engine/sweep/progress_meter_test.cc LIBS vtr_sweep)

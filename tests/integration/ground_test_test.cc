@@ -118,10 +118,9 @@ TEST(GroundTest, Fov9SeesOnlyTheTapeLosesPartOfTheRingAndStillCaptures) {
 }
 
 TEST(GroundTest, EstimatesCsvAndOverlaysAreWritten) {
-  const ShippedRun run =
-      run_shipped("ground_test_fov30", 1,
-                  {"duration_s=0.2", "sensors.lidar.record=true", "sensors.lidar.record_every=1",
-                   "record.overlay=true"});
+  const ShippedRun run = run_shipped("ground_test_fov30", 1,
+                                     {"duration_s=0.2", "sensors.lidar.record=true",
+                                      "sensors.lidar.record_every=1", "record.overlay=true"});
   auto csv = read_csv(run.dir + "/estimates.csv");
   ASSERT_EQ(csv["t_s"].size(), 6u);  // frames at 0, 0.04, ..., 0.2 s
   EXPECT_EQ(csv["phase"][0], "trail");

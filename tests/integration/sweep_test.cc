@@ -1,6 +1,11 @@
 // `vtr sweep` / `vtr collect` end to end: results, --jobs, shards, resume after SIGKILL, errors.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <csignal>
 
 #include <chrono>
 #include <filesystem>
@@ -11,6 +16,8 @@
 #include "engine/csv_table.h"
 #include "engine/sweep/sweep_record.h"
 #include "tests/test_support.h"
+
+extern char** environ;
 
 namespace vtr {
 namespace {
@@ -198,6 +205,42 @@ TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
             0);
   EXPECT_EQ(deterministic_part(sweep_dir + "/results.csv").rows,
             deterministic_part(dir + "/clean/results.csv").rows);
+}
+
+TEST(Sweep, SigtermStopsTheSweepWithExit130AndTheRestResumes) {
+  const std::string dir = test::make_temp_dir("sweep-term");
+  const std::string sweep = write_sweep(dir, 10.0, "[30, 45, 9, 20]", 2);
+  const std::string sweep_dir = dir + "/out";
+  std::vector<std::string> args = {kVtr, "sweep", sweep, "--out", sweep_dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t quiet;
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&quiet, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &quiet, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&quiet);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (complete_runs(sweep_dir) < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::size_t done = complete_runs(sweep_dir);
+  ASSERT_LT(done, 8u);
+  // results.csv was written on the way out, with the complete runs only.
+  EXPECT_EQ(read_csv_file(sweep_dir + "/results.csv").rows.size(), done);
+  std::string log;
+  ASSERT_EQ(
+      test::run_shell(kVtr + " sweep " + sweep + " --out " + sweep_dir + " 2>&1 >/dev/null", &log),
+      0);
+  EXPECT_NE(log.find(std::to_string(8 - done) + " ran, " + std::to_string(done) + " already done"),
+            std::string::npos)
+      << log;
 }
 
 TEST(Sweep, BadSweepFilesAndBadAxesExitTwoWithFileAndLine) {
