@@ -74,6 +74,19 @@ int sweep_command(const SweepCommand& command, const std::atomic<bool>& stop) {
   if (!command.shard.empty()) parse_shard(command.shard, options.shard, options.shard_count);
   validate_runs(plan);
   options.sweep_dir = command.out_dir.empty() ? "sweeps/" + plan.spec.name : command.out_dir;
+  // Resuming is the default, but only into a directory of the same sweep (by name): runs keep
+  // their ids when values or seeds are added, so a grown sweep resumes into its old directory.
+  if (std::filesystem::exists(options.sweep_dir + "/manifest.json")) {
+    std::string other;
+    try {
+      other = read_sweep_manifest(options.sweep_dir).spec.name;
+    } catch (const std::exception&) {
+      other = "(unreadable manifest.json)";
+    }
+    if (other != plan.spec.name)
+      throw_option_error("--out", options.sweep_dir + " holds the sweep '" + other + "', not '" +
+                                      plan.spec.name + "'; choose another --out");
+  }
   options.vtr_binary = self_executable();
   options.jobs = command.jobs;
   options.progress_bar = isatty(STDERR_FILENO) != 0;

@@ -266,6 +266,18 @@ TEST(Sweep, BadSweepFilesAndBadAxesExitTwoWithFileAndLine) {
   EXPECT_EQ(
       test::run_shell(kVtr + " sweep " + dir + "/sweep.yaml --shard 4/3 2>&1 >/dev/null", &err), 2);
   EXPECT_NE(err.find("--shard: needs 1 <= I <= N"), std::string::npos) << err;
+  // A directory that holds another sweep is refused.
+  fs::create_directories(dir + "/other");
+  std::ofstream(dir + "/other/manifest.json")
+      << R"({"format": "vtr-sweep-manifest-1", "name": "other", "sweep_file": "x", "scenario": "x",
+             "scenario_path": "x", "set": [], "axes": [], "run_count": 0, "runs": []})";
+  std::ofstream(dir + "/ok.yaml")
+      << "name: small\nscenario: "
+      << fs::relative(VTR_SOURCE_DIR "/scenarios/ground_test_fov30.yaml", dir).string() << "\n";
+  EXPECT_EQ(test::run_shell(
+                kVtr + " sweep " + dir + "/ok.yaml --out " + dir + "/other 2>&1 >/dev/null", &err),
+            2);
+  EXPECT_NE(err.find("holds the sweep 'other', not 'small'"), std::string::npos) << err;
 }
 
 }  // namespace
