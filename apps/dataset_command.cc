@@ -104,7 +104,9 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   nlohmann::json objects = nlohmann::json::object();
   while (written < c.frames) {
     ScenarioOverrides overrides;
-    overrides.set = c.set;
+    // The samples hold the frames: episodes record none of their own (a --set may still ask).
+    overrides.set = {"sensors." + sensor + ".record=false", "record.overlay=false"};
+    overrides.set.insert(overrides.set.end(), c.set.begin(), c.set.end());
     overrides.seed = base.seed + episode;
     std::vector<std::pair<std::string, std::string>> drawn;
     for (const RandomAxis& axis : axes) {
