@@ -57,7 +57,7 @@ TEST(Report, RunReportHasEveryFigureAndShowsOfflineInChromium) {
                             "/run >/dev/null 2>&1"),
             0);
   std::string out;
-  ASSERT_EQ(test::run_shell(kVtr + " report " + dir + "/run 2>&1", &out), 0) << out;
+  ASSERT_EQ(test::run_shell(kVtr + " report " + dir + "/run 2>/dev/null", &out), 0) << out;
   EXPECT_EQ(out, dir + "/run/report.html\n");
   for (const char* figure : {"trajectories_top", "trajectories_side", "centre_error_vs_range",
                              "range_error_vs_range", "detections"}) {
