@@ -13,10 +13,13 @@ namespace vtr {
 
 void write_line_plot(const LinePlot& plot, const std::string& path, int width_px, int height_px) {
   double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  // On a log axis PLplot takes log10(x): transform once, drop what has no logarithm.
+  const auto x_of = [&plot](double x) { return plot.log_x ? (x > 0 ? std::log10(x) : NAN) : x; };
   for (const PlotSeries& s : plot.series) {
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x_min = std::min(x_min, s.x[i]), x_max = std::max(x_max, s.x[i]);
+      const double x = x_of(s.x[i]);
+      if (!std::isfinite(x) || !std::isfinite(s.y[i])) continue;
+      x_min = std::min(x_min, x), x_max = std::max(x_max, x);
       y_min = std::min(y_min, s.y[i]), y_max = std::max(y_max, s.y[i]);
     }
   }
@@ -31,7 +34,7 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
   plinit();
   plscol0(15, 0, 0, 0);
   plcol0(15);
-  plenv(x_min, x_max, y_min, y_max, plot.equal_axes ? 1 : 0, 2);  // axes with a grid
+  plenv(x_min, x_max, y_min, y_max, plot.equal_axes ? 1 : 0, plot.log_x ? 12 : 2);  // + grid
   pllab(plot.x_label.c_str(), plot.y_label.c_str(), plot.title.c_str());
   std::vector<PLINT> opts, colours, line_styles, marker_colours;
   std::vector<PLFLT> widths, marker_scales;
@@ -42,7 +45,12 @@ void write_line_plot(const LinePlot& plot, const std::string& path, int width_px
     const auto colour = static_cast<PLINT>(1 + k % 14);
     plscol0(colour, s.rgb[0], s.rgb[1], s.rgb[2]);
     plcol0(colour);
-    std::vector<PLFLT> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
+    std::vector<PLFLT> x, y;
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(x_of(s.x[i])) || !std::isfinite(s.y[i])) continue;
+      x.push_back(x_of(s.x[i]));
+      y.push_back(s.y[i]);
+    }
     const auto n = static_cast<PLINT>(std::min(x.size(), y.size()));
     if (s.markers) {
       plstring(n, x.data(), y.data(), "#(728)");  // the legend's symbol

@@ -25,6 +25,7 @@ struct LinePlot {
   bool equal_axes = false;     ///< one metre on x is as long as one on y (maps, trajectories)
   bool y_from_zero = true;     ///< the y range includes 0
   bool legend_bottom = false;  ///< legend in the lower right corner instead of the upper right
+  bool log_x = false;          ///< logarithmic x axis (x values must be > 0; others are skipped)
 };
 
 /// Writes the plot to `path` (".png" or ".svg"), atomically. Throws std::runtime_error when

@@ -181,11 +181,14 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
       }
       for (std::size_t k = 0; k < levels.labels.size(); ++k)
         if (n[k] > 0) mean_x.push_back(levels.centres[k]), mean_y.push_back(sum[k] / n[k]);
-      LinePlot plot{options.error_metric + " against " + axis,
+      LinePlot plot{options.error_metric + " against " + axis.substr(axis.rfind('.') + 1),
                     axis,
                     options.error_metric,
                     {{"each run", x, error, {120, 120, 120}, true},
                      {"mean", mean_x, mean_y, {214, 39, 40}, false}}};
+      // Values spread over more than two decades (thresholds, gains) read best on a log axis.
+      const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+      plot.log_x = *lo > 0 && *hi / *lo > 100.0;
       const std::string name = "error_vs_axis_" + std::to_string(a);
       plot_both(plot, fig_dir, name);
       report.figure(fig_dir + "/" + name + ".png",
