@@ -21,17 +21,10 @@ namespace {
 
 std::vector<RandomAxis> load_randomization(const std::string& path) {
   if (path.empty()) return {};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SourceLocation loc;
-    loc.file = path;
-    throw InputError(loc, "", "randomisation file not found");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
   auto document = std::make_shared<ConfigDocument>();
   document->file = path;
-  const ConfigNode root(parse_yaml_text(text.str(), path), "", document);
+  const ConfigNode root(parse_yaml_text(read_input_file(path, "randomisation"), path), "",
+                        document);
   root.expect_map();
   std::vector<RandomAxis> axes = parse_random_axes(root.child("axes"));
   root.check(!axes.empty(), "axes", "needs at least one axis");

@@ -38,8 +38,9 @@ int report_command(const ReportCommand& command) {
     }
     if (!command.metric.empty()) options.error_metric = command.metric;
     std::cout << write_sweep_report(command.dir, options) << std::endl;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e) != nullptr) throw;
     SourceLocation loc;
     loc.file = command.dir;
     throw InputError(loc, "", e.what());

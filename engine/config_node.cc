@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "engine/did_you_mean.h"
 
@@ -257,6 +260,21 @@ void ConfigNode::reject_unknown_keys() const {
         .fail("unknown key '" + key + "'" + did_you_mean(key, known) +
               "; expected one of: " + expected);
   }
+}
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    SourceLocation loc;
+    loc.file = path;
+    throw InputError(loc, "",
+                     std::filesystem::exists(path, ec) ? "cannot read the " + what + " file"
+                                                       : what + " file not found");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
 }
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {

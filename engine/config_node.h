@@ -89,6 +89,10 @@ class ConfigNode {
   std::shared_ptr<std::vector<std::string>> known_keys_;
 };
 
+/// The whole of a user's input file. Throws InputError naming the file: "WHAT file not found"
+/// or "cannot read the WHAT file" (WHAT: "scenario", "sweep", ...).
+std::string read_input_file(const std::string& path, const std::string& what);
+
 /// Parses YAML text; syntax errors become InputError with the parser's line:column.
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file);
 

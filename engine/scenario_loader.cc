@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "engine/did_you_mean.h"
 #include "engine/entity_loader.h"
@@ -197,20 +195,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& file_lab
 
 Scenario load_scenario_file(const std::string& path, const ScenarioOverrides& overrides,
                             const Extensions& extensions) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    SourceLocation loc;
-    loc.file = path;
-    throw InputError(loc, "",
-                     std::filesystem::exists(path, ec) ? "cannot read the scenario file"
-                                                       : "scenario file not found");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = read_input_file(path, "scenario");
   const std::string base_dir =
       std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
-  return load_scenario_text(buffer.str(), path, base_dir, overrides, extensions);
+  return load_scenario_text(text, path, base_dir, overrides, extensions);
 }
 
 }  // namespace vtr

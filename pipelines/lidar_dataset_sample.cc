@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <set>
 
 #include "models/drogue_target.h"
 #include "perception/lidar_point_cloud.h"
@@ -124,10 +124,10 @@ DatasetSample lidar_dataset_sample(const FlashLidarFrame& f, const std::string& 
       s.point_intensity.push_back(f.intensity_counts[i]);
     }
   }
-  std::map<std::uint32_t, bool> seen;
+  std::set<std::uint32_t> seen;
   for (std::uint32_t id : f.object_id)
-    if (id > 0) seen[id] = true;
-  for (const auto& [id, unused] : seen)
+    if (id > 0) seen.insert(id);
+  for (std::uint32_t id : seen)
     if (id - 1 < world.body_count()) s.object_names[std::to_string(id)] = world.body_name(id - 1);
   const Eigen::Isometry3d X_SW = s.X_WS.inverse();
   for (const EntitySpec& entity : scenario.entities) {

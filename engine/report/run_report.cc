@@ -15,6 +15,7 @@
 #include "engine/number_format.h"
 #include "engine/plot/line_plot.h"
 #include "engine/report/html_report.h"
+#include "engine/report/report_figure.h"
 
 namespace vtr {
 namespace {
@@ -23,13 +24,6 @@ namespace fs = std::filesystem;
 
 const std::array<std::array<int, 3>, 6> kColours = {
     {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {0, 0, 0}}};
-
-// Writes NAME.png and NAME.svg under DIR; returns the PNG path.
-std::string plot_both(const LinePlot& plot, const std::string& dir, const std::string& name) {
-  write_line_plot(plot, dir + "/" + name + ".svg");
-  write_line_plot(plot, dir + "/" + name + ".png");
-  return dir + "/" + name + ".png";
-}
 
 // The first recorded part of every entity in truth.csv ("robot/base", "drogue/rings").
 std::vector<std::string> entity_roots(const CsvTable& truth) {
@@ -84,11 +78,10 @@ void trajectory_figures(const CsvTable& truth, const std::string& fig_dir, HtmlR
     side.series.push_back({roots[k], along, z, rgb, false});
   }
   report.heading("Trajectories");
-  report.figure(plot_both(top, fig_dir, "trajectories_top"),
-                "Top view of each entity's root body (truth.csv)", "report/trajectories_top.svg");
-  report.figure(plot_both(side, fig_dir, "trajectories_side"),
-                "Side view along the line between the entities' start points",
-                "report/trajectories_side.svg");
+  add_line_figure(report, top, fig_dir, "trajectories_top",
+                  "Top view of each entity's root body (truth.csv)");
+  add_line_figure(report, side, fig_dir, "trajectories_side",
+                  "Side view along the line between the entities' start points");
 }
 
 void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlReport& report) {
@@ -102,16 +95,14 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
                   "true range (m)",
                   "centre error (px)",
                   {{"centre error (px)", range, px, kColours[0], true}}};
-    report.figure(plot_both(plot, fig_dir, "centre_error_vs_range"),
-                  "Centre error in pixels against the true range, one marker per detection",
-                  "report/centre_error_vs_range.svg");
+    add_line_figure(report, plot, fig_dir, "centre_error_vs_range",
+                    "Centre error in pixels against the true range, one marker per detection");
     LinePlot m{"Drogue centre error against range (metres)",
                "true range (m)",
                "centre error (m)",
                {{"lateral centre error (m)", range, metres, kColours[2], true}}};
-    report.figure(plot_both(m, fig_dir, "centre_error_m_vs_range"),
-                  "Centre error in metres (estimated 3-D centre against truth)",
-                  "report/centre_error_m_vs_range.svg");
+    add_line_figure(report, m, fig_dir, "centre_error_m_vs_range",
+                    "Centre error in metres (estimated 3-D centre against truth)");
   }
   if (est.has("range_error_m")) {
     LinePlot plot{
@@ -121,9 +112,8 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
         {{"|estimated - true range| (m)", range, est.numbers("range_error_m"), kColours[1], true}},
         false,
         false};
-    report.figure(plot_both(plot, fig_dir, "range_error_vs_range"),
-                  "Absolute range error of the estimate against the true range",
-                  "report/range_error_vs_range.svg");
+    add_line_figure(report, plot, fig_dir, "range_error_vs_range",
+                    "Absolute range error of the estimate against the true range");
   }
   if (est.has("pixels_passed")) {
     std::vector<double> missed_t, missed_y;
@@ -140,11 +130,10 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
       plot.series.push_back({"no detection", missed_t, missed_y, kColours[1], true});
     std::size_t detected = 0;
     for (double v : valid) detected += v > 0.5;
-    report.figure(plot_both(plot, fig_dir, "detections"),
-                  "Pixels passing the threshold and fit inliers per frame; " +
-                      std::to_string(detected) + " of " + std::to_string(valid.size()) +
-                      " frames gave an estimate",
-                  "report/detections.svg");
+    add_line_figure(report, plot, fig_dir, "detections",
+                    "Pixels passing the threshold and fit inliers per frame; " +
+                        std::to_string(detected) + " of " + std::to_string(valid.size()) +
+                        " frames gave an estimate");
   }
 }
 

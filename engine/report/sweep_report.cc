@@ -13,6 +13,7 @@
 #include "engine/plot/heat_map.h"
 #include "engine/plot/line_plot.h"
 #include "engine/report/html_report.h"
+#include "engine/report/report_figure.h"
 #include "engine/sweep/sweep_record.h"
 
 namespace vtr {
@@ -68,11 +69,6 @@ std::string percent(double fraction) {
   char text[16];
   std::snprintf(text, sizeof text, "%.0f%%", 100.0 * fraction);
   return text;
-}
-
-void plot_both(const LinePlot& plot, const std::string& dir, const std::string& name) {
-  write_line_plot(plot, dir + "/" + name + ".svg");
-  write_line_plot(plot, dir + "/" + name + ".png");
 }
 
 }  // namespace
@@ -190,10 +186,8 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
       const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
       plot.log_x = *lo > 0 && *hi / *lo > 100.0;
       const std::string name = "error_vs_axis_" + std::to_string(a);
-      plot_both(plot, fig_dir, name);
-      report.figure(fig_dir + "/" + name + ".png",
-                    options.error_metric + " of every run and the mean per value of " + axis,
-                    "report/" + name + ".svg");
+      add_line_figure(report, plot, fig_dir, name,
+                      options.error_metric + " of every run and the mean per value of " + axis);
     }
   }
   report.heading("Every run (click a header to sort)");

@@ -48,9 +48,7 @@ pid_t start_run(const SweepPlan& plan, const SweepRun& run, const SweepOptions& 
       dup2(fd, STDOUT_FILENO);
       dup2(fd, STDERR_FILENO);
     }
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    execv(argv[0], argv.data());
+    execv(argv[0], argv.data());  // caught signals revert to their defaults across exec
     _exit(127);
   }
   return pid;

@@ -1,9 +1,7 @@
 #include "engine/sweep/sweep_spec.h"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace vtr {
 namespace {
@@ -92,20 +90,10 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& file_label
 }
 
 SweepSpec load_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    SourceLocation loc;
-    loc.file = path;
-    throw InputError(
-        loc, "",
-        std::filesystem::exists(path, ec) ? "cannot read the sweep file" : "sweep file not found");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = read_input_file(path, "sweep");
   const std::string base_dir =
       std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
-  return load_sweep_text(buffer.str(), path, base_dir);
+  return load_sweep_text(text, path, base_dir);
 }
 
 }  // namespace vtr
