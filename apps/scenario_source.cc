@@ -6,6 +6,8 @@
 #include "engine/shipped_scenarios.h"
 #include "models/builtin_models.h"
 #include "pipelines/drogue_ground_test.h"
+#include "pipelines/hose_trail_monitor.h"
+#include "pipelines/probe_drogue_approach.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr {
@@ -15,6 +17,8 @@ Extensions builtin_extensions() {
   register_builtin_models(extensions);
   register_builtin_sensors(extensions);
   register_drogue_ground_test(extensions);
+  register_hose_trail(extensions);
+  register_probe_drogue_approach(extensions);
   return extensions;
 }
 

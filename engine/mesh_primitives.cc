@@ -146,4 +146,12 @@ TriangleMesh shape_render_mesh(const ShapeSpec& shape, double plane_half_size_m)
   return {};
 }
 
+void append_mesh(TriangleMesh& mesh, const TriangleMesh& part, const Eigen::Isometry3d& X) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions_m.size());
+  for (const auto& p : part.positions_m)
+    mesh.positions_m.push_back((X * p.cast<double>()).cast<float>());
+  for (const auto& t : part.triangles)
+    mesh.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+}
+
 }  // namespace vtr

@@ -1,6 +1,8 @@
 // Triangle meshes of the YAML shape primitives, for the renderer (physics uses Bullet shapes).
 #pragma once
 
+#include <Eigen/Geometry>
+
 #include "engine/mesh.h"
 #include "engine/scenario.h"
 
@@ -18,6 +20,9 @@ TriangleMesh make_annulus_mesh(double inner_radius_m, double outer_radius_m, dou
                                int segments);
 /// Square in the z = 0 plane of half edge `half_size_m` (a renderable stand-in for a plane).
 TriangleMesh make_plane_mesh(double half_size_m);
+
+/// Appends `part`, moved by the rigid transform X (part frame -> mesh frame), to `mesh`.
+void append_mesh(TriangleMesh& mesh, const TriangleMesh& part, const Eigen::Isometry3d& X);
 
 /// The render mesh of a shape. Planes become squares of half edge `plane_half_size_m`; meshes are
 /// returned as loaded. Curved shapes use 64 segments.

@@ -24,8 +24,9 @@ struct PoseSpec {
 
 /// Fixed-step integration settings.
 struct PhysicsSpec {
-  double dt_s = 0.002;                               ///< control / recording step, seconds (> 0)
-  int substeps = 1;                                  ///< Bullet steps per dt_s (>= 1)
+  double dt_s = 0.002;         ///< control / recording step, seconds (> 0)
+  int substeps = 1;            ///< Bullet steps per dt_s (>= 1)
+  int solver_iterations = 10;  ///< sequential-impulse iterations per Bullet step (>= 1)
   Eigen::Vector3d gravity_mps2{0.0, 0.0, -9.80665};  ///< gravity in the world frame, m/s^2
 };
 
@@ -42,9 +43,11 @@ struct AtmosphereSpec {
   double extinction_per_km = 0.0;
 };
 
-/// Wind disturbance model. Only "none" exists until the turbulence issue lands.
+/// Wind disturbance model: "none", or "dryden" (MIL-F-8785C forming filters, driven by the
+/// stream "turbulence" of the run seed; the tanker model sets altitude and airspeed).
 struct TurbulenceSpec {
-  std::string model = "none";  ///< disturbance model name
+  std::string model = "none";      ///< disturbance model name
+  std::string severity = "light";  ///< dryden: "light", "moderate" or "severe"
 };
 
 /// Everything outside the bodies.
@@ -144,8 +147,9 @@ struct PipelineSpec {
 
 /// What a run writes besides the summary.
 struct RecordSpec {
-  double truth_rate_hz = 50.0;  ///< truth.csv row rate, Hz; must divide 1/dt_s
-  bool overlay = false;         ///< pipelines draw an overlay PNG for each recorded sensor frame
+  double truth_rate_hz = 50.0;   ///< truth.csv row rate, Hz; must divide 1/dt_s
+  bool overlay = false;          ///< pipelines draw an overlay PNG for each recorded sensor frame
+  double trail_window_s = 10.0;  ///< hose pipelines average the drogue trail over this long, s
 };
 
 /// A complete scenario.

@@ -45,6 +45,10 @@ PhysicsSpec load_physics(const ConfigNode& node) {
   node.check(substeps >= 1 && substeps <= 1000, "substeps", "must be a whole number in [1, 1000]");
   p.substeps = static_cast<int>(substeps);
   p.gravity_mps2 = node.get<Eigen::Vector3d>("gravity_mps2", p.gravity_mps2);
+  const std::int64_t iterations = node.get<std::int64_t>("solver_iterations", p.solver_iterations);
+  node.check(iterations >= 1 && iterations <= 10000, "solver_iterations",
+             "must be a whole number in [1, 10000]");
+  p.solver_iterations = static_cast<int>(iterations);
   node.reject_unknown_keys();
   return p;
 }
@@ -83,7 +87,10 @@ EnvironmentSpec load_environment(const ConfigNode& node) {
   const ConfigNode turbulence = node.child_or_null("turbulence");
   turbulence.expect_map();
   if (turbulence.has("model"))
-    e.turbulence.model = parse_choice(turbulence.child("model"), {"none"});
+    e.turbulence.model = parse_choice(turbulence.child("model"), {"none", "dryden"});
+  if (turbulence.has("severity"))
+    e.turbulence.severity =
+        parse_choice(turbulence.child("severity"), {"light", "moderate", "severe"});
   turbulence.reject_unknown_keys();
   node.reject_unknown_keys();
   return e;
@@ -100,6 +107,8 @@ RecordSpec load_record(const ConfigNode& node, const PhysicsSpec& physics) {
       "truth_rate_hz",
       "must divide the physics rate 1/dt_s = " + std::to_string(1.0 / physics.dt_s) + " Hz");
   r.overlay = node.get<bool>("overlay", r.overlay);
+  r.trail_window_s = node.get<double>("trail_window_s", r.trail_window_s);
+  node.check(r.trail_window_s > 0.0, "trail_window_s", "must be > 0 seconds");
   node.reject_unknown_keys();
   return r;
 }

@@ -155,6 +155,7 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << YAML::Key << "physics" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "dt_s" << YAML::Value << format_number(s.physics.dt_s);
   out << YAML::Key << "substeps" << YAML::Value << s.physics.substeps;
+  out << YAML::Key << "solver_iterations" << YAML::Value << s.physics.solver_iterations;
   out << YAML::Key << "gravity_mps2" << YAML::Value;
   emit_vector(out, s.physics.gravity_mps2);
   out << YAML::EndMap;
@@ -169,7 +170,8 @@ std::string write_scenario_yaml(const Scenario& s) {
       << "extinction_per_km" << YAML::Value
       << format_number(s.environment.atmosphere.extinction_per_km) << YAML::EndMap;
   out << YAML::Key << "turbulence" << YAML::Value << YAML::BeginMap << YAML::Key << "model"
-      << YAML::Value << s.environment.turbulence.model << YAML::EndMap;
+      << YAML::Value << s.environment.turbulence.model << YAML::Key << "severity" << YAML::Value
+      << s.environment.turbulence.severity << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, material] : s.materials) emit_material(out, name, material);
@@ -181,7 +183,8 @@ std::string write_scenario_yaml(const Scenario& s) {
   emit_components(out, "pipelines", s.pipelines);
   out << YAML::Key << "record" << YAML::Value << YAML::BeginMap << YAML::Key << "truth_rate_hz"
       << YAML::Value << format_number(s.record.truth_rate_hz) << YAML::Key << "overlay"
-      << YAML::Value << s.record.overlay << YAML::EndMap;
+      << YAML::Value << s.record.overlay << YAML::Key << "trail_window_s" << YAML::Value
+      << format_number(s.record.trail_window_s) << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -17,6 +17,7 @@ World::World(const PhysicsSpec& physics)
       dynamics_(std::make_unique<btDiscreteDynamicsWorld>(
           dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get())) {
   dynamics_->setGravity(to_bt(physics_.gravity_mps2));
+  dynamics_->getSolverInfo().m_numIterations = physics_.solver_iterations;
 }
 
 World::~World() {
@@ -39,6 +40,8 @@ void World::own_mesh_data(std::unique_ptr<btStridingMeshInterface> data) {
 
 std::size_t World::add_body(BodySpec spec) {
   assert(spec.shape != nullptr && !index_.count(spec.name));
+  assert(spec.kind != BodyKind::kAttached ||
+         (spec.attached_to && *spec.attached_to < bodies_.size()));
   const bool dynamic = spec.kind == BodyKind::kDynamic;
   const double mass = dynamic ? spec.mass_kg : 0.0;
   btVector3 inertia(0, 0, 0);
@@ -56,6 +59,12 @@ std::size_t World::add_body(BodySpec spec) {
   body.trajectory = std::move(spec.trajectory);
   body.visual_mesh = std::move(spec.visual_mesh);
   btTransform start = to_bt(spec.X_WB);
+  if (spec.kind == BodyKind::kAttached) {
+    body.carrier = *spec.attached_to;
+    body.X_PB = spec.X_PB;
+    start = to_bt(state(body.carrier).pose() * spec.X_PB);
+    spec.contact_response = false;
+  }
   if (body.trajectory) {
     body.scripted = body.trajectory->evaluate(0.0);
     start = btTransform(to_bt(body.scripted.q_WB), to_bt(body.scripted.p_W_m));
@@ -69,7 +78,7 @@ std::size_t World::add_body(BodySpec spec) {
     body.body->setCollisionFlags(body.body->getCollisionFlags() |
                                  btCollisionObject::CF_NO_CONTACT_RESPONSE);
   }
-  if (spec.kind == BodyKind::kKinematic) {
+  if (spec.kind == BodyKind::kKinematic || spec.kind == BodyKind::kAttached) {
     body.body->setCollisionFlags(body.body->getCollisionFlags() |
                                  btCollisionObject::CF_KINEMATIC_OBJECT);
     body.body->setActivationState(DISABLE_DEACTIVATION);
@@ -79,7 +88,12 @@ std::size_t World::add_body(BodySpec spec) {
     body.body->setLinearVelocity(to_bt(spec.v_W_mps));
     body.body->setAngularVelocity(to_bt(spec.w_W_radps));
   }
-  dynamics_->addRigidBody(body.body.get());
+  if (spec.kind == BodyKind::kAttached || !spec.collides) {
+    // No broadphase pairs at all (attached parts ride along for the sensors only).
+    dynamics_->addRigidBody(body.body.get(), 0, 0);
+  } else {
+    dynamics_->addRigidBody(body.body.get());
+  }
   index_.emplace(body.name, bodies_.size());
   bodies_.push_back(std::move(body));
   return bodies_.size() - 1;
@@ -100,7 +114,7 @@ double World::time_s() const {
 
 void World::drive_kinematic_bodies(double t_s) {
   for (Body& body : bodies_) {
-    if (body.kind != BodyKind::kKinematic) continue;
+    if (body.kind != BodyKind::kKinematic || !body.trajectory) continue;
     body.scripted = body.trajectory->evaluate(t_s);
     const btTransform X(to_bt(body.scripted.q_WB), to_bt(body.scripted.p_W_m));
     body.motion_state->setWorldTransform(X);
@@ -135,6 +149,15 @@ bool World::body_simulation_disabled(std::size_t index) const {
 BodyState World::state(std::size_t index) const {
   const Body& body = bodies_[index];
   BodyState s;
+  if (body.kind == BodyKind::kAttached) {
+    const BodyState carrier = state(body.carrier);
+    const Eigen::Isometry3d X_WB = carrier.pose() * body.X_PB;
+    s.p_WB_m = X_WB.translation();
+    s.q_WB = Eigen::Quaterniond(X_WB.linear());
+    s.w_WB_radps = carrier.w_WB_radps;
+    s.v_WB_mps = carrier.v_WB_mps + carrier.w_WB_radps.cross(s.p_WB_m - carrier.p_WB_m);
+    return s;
+  }
   if (body.kind == BodyKind::kKinematic) {
     s.p_WB_m = body.scripted.p_W_m;
     s.q_WB = body.scripted.q_WB;

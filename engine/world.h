@@ -31,6 +31,7 @@ enum class BodyKind {
   kStatic,     ///< never moves (mass 0)
   kDynamic,    ///< integrated by Bullet
   kKinematic,  ///< follows a scripted trajectory; pushes dynamic bodies, is not pushed
+  kAttached,   ///< rides rigidly on another body (BodySpec::attached_to); seen, never collides
 };
 
 /// Everything needed to add one rigid body.
@@ -48,6 +49,9 @@ struct BodySpec {
   std::optional<KinematicTrajectory> trajectory;    ///< required for kinematic bodies
   std::shared_ptr<const TriangleMesh> visual_mesh;  ///< what sensors see (body frame); may be null
   bool contact_response = true;  ///< false: other bodies pass through it (it is still seen)
+  bool collides = true;          ///< false: no collision detection at all (constraints still act)
+  std::optional<std::size_t> attached_to;                  ///< kAttached: index of the carrier body
+  Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();  ///< kAttached: pose in the carrier
 };
 
 /// Pose and twist of a body, world frame.
@@ -140,6 +144,8 @@ class World {
     std::optional<KinematicTrajectory> trajectory;
     KinematicState scripted;
     std::shared_ptr<const TriangleMesh> visual_mesh;
+    std::size_t carrier = 0;                                 // kAttached only
+    Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();  // kAttached only
   };
 
   void drive_kinematic_bodies(double t_s);

@@ -2,16 +2,22 @@
 
 #include "models/conference_room.h"
 #include "models/ground_robot.h"
+#include "models/hose_drogue.h"
 #include "models/ma3_drogue.h"
 #include "models/mock_drogue.h"
+#include "models/receiver_aircraft.h"
+#include "models/tanker.h"
 
 namespace vtr {
 
 void register_builtin_models(Extensions& extensions) {
   extensions.models.add(conference_room_model_type());
   extensions.models.add(ground_robot_model_type());
+  extensions.models.add(hose_drogue_model_type());
   extensions.models.add(ma3_drogue_model_type());
   extensions.models.add(mock_drogue_model_type());
+  extensions.models.add(receiver_aircraft_model_type());
+  extensions.models.add(tanker_model_type());
 }
 
 }  // namespace vtr

@@ -66,15 +66,6 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   return out;
 }
 
-// Appends `part` transformed by X (a pose in the drogue frame) to `mesh`.
-void append(TriangleMesh& mesh, const TriangleMesh& part, const Eigen::Isometry3d& X) {
-  const auto base = static_cast<std::uint32_t>(mesh.positions_m.size());
-  for (const auto& p : part.positions_m)
-    mesh.positions_m.push_back((X * p.cast<double>()).cast<float>());
-  for (const auto& t : part.triangles)
-    mesh.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-}
-
 // A ring or rod placed in the drogue frame: ring axes (body z of the primitive) along drogue +x.
 Eigen::Isometry3d along_x(double x) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -96,8 +87,8 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   centre_ring.inner_radius_m = r_in_ring - p.tape_width_m;
 
   auto rings_mesh = std::make_shared<TriangleMesh>();
-  append(*rings_mesh, shape_render_mesh(canopy_ring, 0), along_x(0));
-  append(*rings_mesh, shape_render_mesh(centre_ring, 0), along_x(p.centre_body_offset_m));
+  append_mesh(*rings_mesh, shape_render_mesh(canopy_ring, 0), along_x(0));
+  append_mesh(*rings_mesh, shape_render_mesh(centre_ring, 0), along_x(p.centre_body_offset_m));
   auto rings = std::make_unique<btCompoundShape>();
   rings->addChildShape(to_bt(along_x(0)), make_collision_shape(canopy_ring, false, world).shape);
   rings->addChildShape(to_bt(along_x(p.centre_body_offset_m)),
@@ -122,7 +113,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     rod.kind = ShapeSpec::Kind::kCylinder;
     rod.radius_m = p.rod_radius_m;
     rod.length_m = length;
-    append(*rods_mesh, make_cylinder_mesh(p.rod_radius_m, length, 12), X);
+    append_mesh(*rods_mesh, make_cylinder_mesh(p.rod_radius_m, length, 12), X);
     rods->addChildShape(to_bt(X), make_collision_shape(rod, false, world).shape);
   }
   const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,

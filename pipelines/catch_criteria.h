@@ -30,6 +30,8 @@ class CatchJudge {
   std::optional<double> miss_distance_m() const { return miss_distance_m_; }
   /// Time of the crossing, if the probe was captured, seconds.
   std::optional<double> time_to_capture_s() const;
+  /// Time the probe crossed the drogue plane (captured or not), seconds.
+  std::optional<double> crossing_s() const { return crossing_s_; }
   /// Whether the probe was ever inside the tube's length outside R_c before crossing.
   bool left_tube() const { return left_tube_; }
   double along_m() const { return along_m_; }    ///< last distance ahead of the drogue plane, m

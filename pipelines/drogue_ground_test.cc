@@ -13,63 +13,14 @@
 #include "models/ground_robot.h"
 #include "perception/pixel_projection.h"
 #include "pipelines/drogue_overlay.h"
+#include "pipelines/estimate_log.h"
+#include "pipelines/pipeline_config.h"
 #include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 namespace {
 
 constexpr double kInch = 0.0254;
-
-std::vector<std::string> method_names() {
-  std::vector<std::string> names;
-  for (CircleFitMethod m : all_circle_fit_methods()) names.push_back(circle_fit_method_name(m));
-  return names;
-}
-
-CircleFitMethod method_from_name(const std::string& name) {
-  for (CircleFitMethod m : all_circle_fit_methods())
-    if (circle_fit_method_name(m) == name) return m;
-  return CircleFitMethod::kTaubinNewton;
-}
-
-// Reads `key` (default `value`) from `node`, checks it is > 0 and stores it in `out`.
-void positive(const ConfigNode& node, const char* key, double& value, YAML::Node& out) {
-  value = node.get<double>(key, value);
-  node.check(value > 0.0, key, "must be > 0");
-  out[key] = number_node(value);
-}
-
-YAML::Node resolve_perception(const ConfigNode& n, DrogueCentreParams& p) {
-  n.expect_map();
-  YAML::Node out(YAML::NodeType::Map);
-  p.method = method_from_name(n.has("method") ? parse_choice(n.child("method"), method_names())
-                                              : "taubin_newton");
-  out["method"] = circle_fit_method_name(p.method);
-  for (auto [key, value] : {std::pair{"intensity_floor_counts", &p.intensity_floor_counts},
-                            {"intensity_at_1m_counts", &p.intensity_at_1m_counts},
-                            {"intensity_cap_counts", &p.intensity_cap_counts}}) {
-    *value = n.get<double>(key, *value);
-    n.check(*value >= 0.0, key, "must be >= 0 counts");
-    out[key] = number_node(*value);
-  }
-  const auto min_pixels = n.get<std::int64_t>("min_pixels", p.min_pixels);
-  n.check(min_pixels >= 3 && min_pixels <= 1 << 24, "min_pixels",
-          "must be >= 3 (a circle needs three points)");
-  p.min_pixels = static_cast<int>(min_pixels);
-  out["min_pixels"] = p.min_pixels;
-  p.ransac_centre = n.get<bool>("ransac_centre", p.ransac_centre);
-  out["ransac_centre"] = p.ransac_centre;
-  positive(n, "ransac_centre_tolerance_px", p.ransac_centre_tolerance_px, out);
-  p.ransac_range = n.get<bool>("ransac_range", p.ransac_range);
-  out["ransac_range"] = p.ransac_range;
-  positive(n, "ransac_range_tolerance_m", p.ransac_range_tolerance_m, out);
-  const auto iterations = n.get<std::int64_t>("ransac_iterations", p.ransac_iterations);
-  n.check(iterations >= 1 && iterations <= 1000000, "ransac_iterations", "must be in [1, 1000000]");
-  p.ransac_iterations = static_cast<int>(iterations);
-  out["ransac_iterations"] = p.ransac_iterations;
-  n.reject_unknown_keys();
-  return out;
-}
 
 YAML::Node resolve_guidance(const ConfigNode& n, GroundTestGuidanceParams& g) {
   n.expect_map();
@@ -78,39 +29,25 @@ YAML::Node resolve_guidance(const ConfigNode& n, GroundTestGuidanceParams& g) {
       n.has("mode") ? parse_choice(n.child("mode"), {"non_tracking", "tracking"}) : "non_tracking";
   g.tracking = mode == "tracking";
   out["mode"] = mode;
-  positive(n, "trail_distance_m", g.trail_distance_m, out);
-  positive(n, "precontact_distance_m", g.precontact_distance_m, out);
-  positive(n, "cruise_speed_mps", g.cruise_speed_mps, out);
-  positive(n, "braking_mps2", g.braking_mps2, out);
-  positive(n, "station_tolerance_m", g.station_tolerance_m, out);
+  positive_param(n, "trail_distance_m", g.trail_distance_m, out);
+  positive_param(n, "precontact_distance_m", g.precontact_distance_m, out);
+  positive_param(n, "cruise_speed_mps", g.cruise_speed_mps, out);
+  positive_param(n, "braking_mps2", g.braking_mps2, out);
+  positive_param(n, "station_tolerance_m", g.station_tolerance_m, out);
   g.settle_s = n.get<double>("settle_s", g.settle_s);
   n.check(g.settle_s >= 0.0, "settle_s", "must be >= 0 seconds");
   out["settle_s"] = number_node(g.settle_s);
-  positive(n, "closure_speed_mps", g.closure_speed_mps, out);
-  positive(n, "distance_threshold_m", g.distance_threshold_m, out);
-  positive(n, "hold_speed_mps", g.hold_speed_mps, out);
-  positive(n, "hold_ahead_m", g.hold_ahead_m, out);
-  positive(n, "smoothing_time_s", g.smoothing_time_s, out);
+  positive_param(n, "closure_speed_mps", g.closure_speed_mps, out);
+  positive_param(n, "distance_threshold_m", g.distance_threshold_m, out);
+  positive_param(n, "hold_speed_mps", g.hold_speed_mps, out);
+  positive_param(n, "hold_ahead_m", g.hold_ahead_m, out);
+  positive_param(n, "smoothing_time_s", g.smoothing_time_s, out);
   n.check(g.precontact_distance_m < g.trail_distance_m, "precontact_distance_m",
           "must be less than trail_distance_m");
   n.check(g.distance_threshold_m < g.precontact_distance_m, "distance_threshold_m",
           "must be less than precontact_distance_m");
   n.reject_unknown_keys();
   return out;
-}
-
-// The entity `key` names, which must exist and be one of `models`.
-std::string require_entity(const ConfigNode& item, const char* key,
-                           const std::vector<std::string>& models, const Scenario& scenario) {
-  const std::string name = item.require<std::string>(key);
-  const EntitySpec* entity = scenario.find_entity(name);
-  if (entity == nullptr) item.child(key).fail("no entity named '" + name + "' (define it above)");
-  if (std::find(models.begin(), models.end(), entity->model) == models.end()) {
-    std::string list;
-    for (const auto& m : models) list += (list.empty() ? "" : " or ") + m;
-    item.child(key).fail("entity '" + name + "' must be a model: " + list);
-  }
-  return name;
 }
 
 YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
@@ -126,7 +63,7 @@ YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
       require_entity(item, "drogue", {"mock_drogue", "ma3_drogue"}, scenario);
   out["drogue"] = drogue;
   DrogueGroundTestParams p;
-  out["perception"] = resolve_perception(item.child_or_null("perception"), p.perception);
+  out["perception"] = resolve_drogue_perception(item.child_or_null("perception"), p.perception);
   out["guidance"] = resolve_guidance(item.child_or_null("guidance"), p.guidance);
   const ConfigNode c = item.child_or_null("catch");
   c.expect_map();
@@ -135,32 +72,14 @@ YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
       0.5 * scenario.find_entity(drogue)->params["outer_diameter_m"].as<double>();
   p.catch_criteria.capture_radius_m = outer_radius - 4 * kInch;
   YAML::Node catch_out(YAML::NodeType::Map);
-  positive(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
-  positive(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
+  positive_param(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
+  positive_param(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
   c.reject_unknown_keys();
   out["catch"] = catch_out;
   p.end_after_hold_s = item.get<double>("end_after_hold_s", p.end_after_hold_s);
   item.check(p.end_after_hold_s >= 0.0, "end_after_hold_s", "must be >= 0 seconds");
   out["end_after_hold_s"] = number_node(p.end_after_hold_s);
   return out;
-}
-
-// Mean and 95th percentile of a sample (0 for an empty one).
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double p95_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1;
-  return v[std::min(k, v.size() - 1)];
-}
-
-nlohmann::json number_or_null(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
 class DrogueGroundTest final : public SimPipeline {
@@ -210,13 +129,8 @@ class DrogueGroundTest final : public SimPipeline {
     m["time_to_capture_s"] = number_or_null(judge_.time_to_capture_s());
     m["left_tube"] = judge_.left_tube();
     m["capture_radius_m"] = p_.catch_criteria.capture_radius_m;
-    m["detection_rate"] =
-        perceived_ > 0 ? static_cast<double>(detections_) / static_cast<double>(perceived_) : 0.0;
-    m["center_error_px_mean"] = mean_of(centre_error_px_);
-    m["center_error_px_p95"] = p95_of(centre_error_px_);
-    m["center_error_m_mean"] = mean_of(centre_error_m_);
+    log_.write_metrics(m);
     m["range_error_m_mean"] = mean_of(range_error_m_);
-    m["frames"] = perceived_;
     m["final_phase"] = approach_phase_name(guidance_.phase());
     return m;
   }
@@ -241,32 +155,20 @@ class DrogueGroundTest final : public SimPipeline {
     const Eigen::Vector3d p_S = X_WS.inverse() * X_WD.translation();
     const Eigen::Vector2d uv = project_to_pixel(frame, p_S);
     double err_px = NAN, err_m = NAN, err_range = NAN;
-    if (perceiving) {
-      ++perceived_;
-      if (estimate.valid) {
-        ++detections_;
-        err_px = (estimate.centre_px - uv).norm();
-        err_m = (estimate.centre_S_m - p_S).norm();
-        err_range = std::abs(estimate.mean_range_m - p_S.norm());
-        if (std::isfinite(err_px)) centre_error_px_.push_back(err_px);
-        centre_error_m_.push_back(err_m);
-        range_error_m_.push_back(err_range);
-      }
+    if (estimate.valid) {
+      err_px = (estimate.centre_px - uv).norm();
+      err_m = (estimate.centre_S_m - p_S).norm();
+      err_range = std::abs(estimate.mean_range_m - p_S.norm());
+      range_error_m_.push_back(err_range);
     }
-    auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
+    if (perceiving) log_.add(estimate.valid, err_px, err_m);
+    const auto num = csv_number;
     const GroundRobotCommand& c = robot_->command;
     std::ostream& out = estimates_->stream();
     out << format_number(frame.stamp_s) << ',' << frame.sequence << ','
         << approach_phase_name(phase) << ',' << perceiving << ',' << estimate.valid << ','
         << estimate.pixels_passed << ',' << estimate.inliers << ',';
-    if (estimate.valid) {
-      out << num(estimate.centre_px.x()) << ',' << num(estimate.centre_px.y()) << ','
-          << num(estimate.radius_px) << ',' << num(estimate.mean_range_m) << ','
-          << num(estimate.centre_S_m.x()) << ',' << num(estimate.centre_S_m.y()) << ','
-          << num(estimate.centre_S_m.z()) << ',';
-    } else {
-      out << ",,,,,,,";
-    }
+    EstimateLog::write_estimate_cells(out, estimate, estimate.centre_S_m);
     out << num(uv.x()) << ',' << num(uv.y()) << ',' << num(p_S.x()) << ',' << num(p_S.y()) << ','
         << num(p_S.z()) << ',' << num(p_S.norm()) << ',' << num(err_px) << ',' << num(err_m) << ','
         << num(err_range) << ',' << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
@@ -292,8 +194,8 @@ class DrogueGroundTest final : public SimPipeline {
   std::uint64_t frames_seen_ = 0;
   std::optional<double> last_frame_s_, done_at_s_;
   bool finished_ = false;
-  std::int64_t perceived_ = 0, detections_ = 0;
-  std::vector<double> centre_error_px_, centre_error_m_, range_error_m_;
+  EstimateLog log_;
+  std::vector<double> range_error_m_;
 };
 
 }  // namespace
@@ -303,17 +205,7 @@ DrogueGroundTestParams drogue_ground_test_from_yaml(const YAML::Node& n) {
   p.sensor = n["sensor"].as<std::string>();
   p.robot = n["robot"].as<std::string>();
   p.drogue = n["drogue"].as<std::string>();
-  const YAML::Node per = n["perception"];
-  p.perception.method = method_from_name(per["method"].as<std::string>());
-  p.perception.intensity_floor_counts = per["intensity_floor_counts"].as<double>();
-  p.perception.intensity_at_1m_counts = per["intensity_at_1m_counts"].as<double>();
-  p.perception.intensity_cap_counts = per["intensity_cap_counts"].as<double>();
-  p.perception.min_pixels = per["min_pixels"].as<int>();
-  p.perception.ransac_centre = per["ransac_centre"].as<bool>();
-  p.perception.ransac_centre_tolerance_px = per["ransac_centre_tolerance_px"].as<double>();
-  p.perception.ransac_range = per["ransac_range"].as<bool>();
-  p.perception.ransac_range_tolerance_m = per["ransac_range_tolerance_m"].as<double>();
-  p.perception.ransac_iterations = per["ransac_iterations"].as<int>();
+  p.perception = drogue_perception_from_yaml(n["perception"]);
   const YAML::Node g = n["guidance"];
   p.guidance.tracking = g["mode"].as<std::string>() == "tracking";
   p.guidance.trail_distance_m = g["trail_distance_m"].as<double>();

@@ -85,3 +85,12 @@ add_dependencies(report_test vtr)
 vtr_test(dataset_test integration/dataset_test.cc LIBS vtr_test_support LABELS "integration;render")
 add_dependencies(dataset_test vtr)
 vtr_test(progress_meter_test engine/sweep/progress_meter_test.cc LIBS vtr_sweep)
+
+# Airborne probe and drogue (issue 6).
+vtr_test(hose_aero_test models/hose_aero_test.cc LIBS vtr_models)
+vtr_test(dryden_turbulence_test models/dryden_turbulence_test.cc LIBS vtr_models)
+vtr_test(hose_drogue_test models/hose_drogue_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(receiver_aircraft_test models/receiver_aircraft_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(probe_drogue_guidance_test controllers/probe_drogue_guidance_test.cc LIBS vtr_controllers)
+vtr_test(airborne_test integration/airborne_test.cc LIBS vtr_test_support LABELS integration)
+add_dependencies(airborne_test vtr)

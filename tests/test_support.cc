@@ -11,6 +11,8 @@
 #include "engine/input_error.h"
 #include "models/builtin_models.h"
 #include "pipelines/drogue_ground_test.h"
+#include "pipelines/hose_trail_monitor.h"
+#include "pipelines/probe_drogue_approach.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr::test {
@@ -21,6 +23,8 @@ const Extensions& extensions() {
     register_builtin_models(e);
     register_builtin_sensors(e);
     register_drogue_ground_test(e);
+    register_hose_trail(e);
+    register_probe_drogue_approach(e);
     return e;
   }();
   return all;

@@ -31,8 +31,10 @@ void expect_identical_runs(const std::string& scenario_arg, const std::string& t
     EXPECT_FALSE(x.empty()) << file;
     EXPECT_TRUE(x == test::read_file(b + "/" + file)) << file << " differs";
   }
-  if (std::filesystem::exists(a + "/estimates.csv")) {  // pipelines: estimates and commands too
-    EXPECT_TRUE(test::read_file(a + "/estimates.csv") == test::read_file(b + "/estimates.csv"));
+  for (const char* file : {"estimates.csv", "hose.csv"}) {  // pipelines' own files too
+    if (std::filesystem::exists(a + "/" + file)) {
+      EXPECT_TRUE(test::read_file(a + "/" + file) == test::read_file(b + "/" + file)) << file;
+    }
   }
   // Recorded sensor frames (npy, PNG, PCD, overlays, index, meta) too, file by file.
   if (std::filesystem::exists(a + "/frames")) {
@@ -55,6 +57,10 @@ TEST(Determinism, DefaultScenarioTwice) {
 }
 TEST(Determinism, MeshScenarioTwice) {
   expect_identical_runs("mesh_drop", "det-mesh");
+}
+TEST(Determinism, AirborneModerateTurbulenceTwice) {
+  // The Dryden gusts come from the run seed's own stream: the same seed, the same gusts.
+  expect_identical_runs("airborne_probe_drogue_moderate", "det-airborne");
 }
 
 }  // namespace

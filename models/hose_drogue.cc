@@ -1,0 +1,312 @@
+#include "models/hose_drogue.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/bullet_convert.h"
+#include "engine/entity_loader.h"
+#include "engine/mesh.h"
+#include "engine/mesh_primitives.h"
+#include "engine/scenario_writer.h"
+#include "engine/world.h"
+#include "models/air_mass.h"
+#include "models/drogue_target.h"
+#include "models/hose_aero.h"
+#include "models/tanker.h"
+
+namespace vtr {
+namespace {
+
+constexpr double kInch = 0.0254;
+// The MA-3 assets (models/assets/ma3_*.gltf) are authored at a 27 in ring with the centre body
+// 0.30-0.60 m on their +x side; here they are turned so that the centre body leads (toward the
+// tanker) and the open canopy faces aft, as on a real drogue.
+constexpr double kAuthoredDiameterM = 0.6858;
+constexpr double kAuthoredCouplingM = 0.60;    // front face of the centre body
+constexpr double kAuthoredBodyLengthM = 0.30;  // centre-body length
+constexpr double kBandWidthM = 0.1016;         // canopy ring band (4 in), as authored
+constexpr double kDrogueRadiusOfGyrationM = 0.25;
+
+YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
+  HoseDrogueParams p;
+  YAML::Node out(YAML::NodeType::Map);
+  p.tanker = params.require<std::string>("tanker");
+  const EntitySpec* tanker = scenario.find_entity(p.tanker);
+  if (tanker == nullptr || tanker->model != "tanker")
+    params.child("tanker").fail("no tanker entity named '" + p.tanker +
+                                "' (define a `model: tanker` entity above this one)");
+  out["tanker"] = p.tanker;
+  auto positive = [&](const char* key, double& value) {
+    value = params.get<double>(key, value);
+    params.check(value > 0.0, key, "must be > 0");
+    out[key] = number_node(value);
+  };
+  positive("length_m", p.length_m);
+  const std::int64_t links = params.get<std::int64_t>("links", p.links);
+  params.check(links >= 1 && links <= 200, "links", "must be a whole number in [1, 200]");
+  p.links = static_cast<int>(links);
+  out["links"] = p.links;
+  if (p.links == 1) p.first_link_m = p.length_m;
+  positive("first_link_m", p.first_link_m);
+  params.check(
+      p.links == 1 ? std::abs(p.first_link_m - p.length_m) < 1e-12 : p.first_link_m < p.length_m,
+      "first_link_m",
+      p.links == 1 ? "must equal length_m for a single link" : "must be < length_m");
+  positive("linear_density_kgpm", p.linear_density_kgpm);
+  positive("outer_radius_m", p.outer_radius_m);
+  positive("drogue_mass_kg", p.drogue_mass_kg);
+  positive("drogue_diameter_m", p.drogue_diameter_m);
+  params.check(p.drogue_diameter_m > 2.0 * 4 * kInch, "drogue_diameter_m",
+               "must exceed 8 in (the capture radius is 4 in inside the ring)");
+  p.drogue_cd = params.get<double>("drogue_cd", p.drogue_cd);
+  params.check(p.drogue_cd >= 0.0, "drogue_cd", "must be >= 0");
+  out["drogue_cd"] = number_node(p.drogue_cd);
+  if (params.has("normal_cd")) {
+    p.normal_cd = params.require<double>("normal_cd");
+    params.check(*p.normal_cd >= 0.0, "normal_cd", "must be >= 0");
+    out["normal_cd"] = number_node(*p.normal_cd);
+  }
+  p.aerodynamics = params.get<bool>("aerodynamics", p.aerodynamics);
+  out["aerodynamics"] = p.aerodynamics;
+  for (auto [key, value] : {std::pair{"hose_material", &p.hose_material},
+                            {"ring_material", &p.ring_material},
+                            {"canopy_material", &p.canopy_material},
+                            {"centre_body_material", &p.centre_body_material}}) {
+    *value = params.get<std::string>(key, *value);
+    require_material(params, key, *value, scenario);
+    out[key] = *value;
+  }
+  params.reject_unknown_keys();
+  return out;
+}
+
+// An MA-3 asset turned to lead with its centre body, scaled, then shifted by `x` along +x.
+std::shared_ptr<const TriangleMesh> drogue_part(const std::string& asset, double scale, double x,
+                                                const std::string& entity) {
+  const TriangleMesh authored =
+      load_mesh_file(std::string(VTR_MODEL_ASSET_DIR) + "/" + asset,
+                     Eigen::Vector3d::Constant(scale), "entities." + entity);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x, 0, 0);
+  auto mesh = std::make_shared<TriangleMesh>();
+  append_mesh(*mesh, authored, X);
+  return mesh;
+}
+
+Eigen::Isometry3d pose_along(const Eigen::Vector3d& p, const Eigen::Vector3d& x_axis) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), x_axis)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+class HoseAerodynamics {
+ public:
+  HoseAerodynamics(HoseDrogueParams p, std::shared_ptr<HoseDroguePort> port,
+                   std::shared_ptr<const AirMass> air)
+      : p_(std::move(p)), port_(std::move(port)), air_(std::move(air)) {}
+
+  void operator()(World& world, double, double) {
+    // Bullet adds to the feedback; the last substep's value is what we publish.
+    port_->exit_force_n = -to_eigen(port_->exit_joint_feedback->m_appliedForceBodyB);
+    *port_->exit_joint_feedback = btJointFeedback();
+    btRigidBody* drogue = world.bullet_body(port_->drogue_body);
+    drogue->applyCentralForce(to_bt(port_->external_drogue_force_n));
+    if (!p_.aerodynamics) return;
+    const Eigen::Vector3d wind = air_->wind_W_mps();
+    const AirProperties& a = air_->air;
+    for (std::size_t k = 0; k < port_->links.size(); ++k) {
+      btRigidBody* link = world.bullet_body(port_->links[k]);
+      HoseLinkAero aero;
+      aero.radius_m = p_.outer_radius_m;
+      aero.length_m = port_->link_lengths_m[k];
+      aero.air_density_kgpm3 = a.density_kgpm3;
+      aero.kinematic_viscosity_m2ps = a.kinematic_viscosity_m2ps;
+      aero.fixed_normal_cd = p_.normal_cd;
+      const Eigen::Vector3d axis = to_eigen(link->getWorldTransform().getBasis().getColumn(0));
+      const Eigen::Vector3d v = to_eigen(link->getLinearVelocity()) - wind;
+      link->applyCentralForce(to_bt(hose_link_aero_force(aero, v, axis)));
+    }
+    // Canopy drag acts at the ring (the centre of pressure), behind the coupling.
+    const btTransform& X = drogue->getWorldTransform();
+    const btVector3 arm = X.getBasis().getColumn(0) * static_cast<btScalar>(port_->ring_offset_m);
+    const Eigen::Vector3d v_ring = to_eigen(drogue->getVelocityInLocalPoint(arm)) - wind;
+    drogue->applyForce(
+        to_bt(drogue_drag_force(a.density_kgpm3, p_.drogue_diameter_m, p_.drogue_cd, v_ring)), arm);
+  }
+
+ private:
+  HoseDrogueParams p_;
+  std::shared_ptr<HoseDroguePort> port_;
+  std::shared_ptr<const AirMass> air_;
+};
+
+void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
+  const HoseDrogueParams p = hose_drogue_params(entity.params);
+  const auto tanker = world.port<TankerPort>(p.tanker);
+  const auto air = world.port<AirMass>("air");
+  const HoseChain chain = hose_chain(p);
+  const Eigen::Isometry3d X_WT = world.state(tanker->body).pose();
+  const Eigen::Vector3d exit_W = X_WT * tanker->hose_exit_T_m;
+  const HoseTrail trail =
+      solve_hose_trail(chain, air->air, air->wind_W_mps(), scenario.physics.gravity_mps2);
+
+  auto port = std::make_shared<HoseDroguePort>();
+  port->tanker_body = tanker->body;
+  port->hose_exit_T_m = tanker->hose_exit_T_m;
+  port->link_lengths_m = chain.link_lengths_m;
+  const MaterialSpec& hose_material = scenario.materials.at(p.hose_material);
+  for (std::size_t k = 0; k < chain.link_lengths_m.size(); ++k) {
+    const double l = chain.link_lengths_m[k], r = p.outer_radius_m;
+    const double m = p.linear_density_kgpm * l;
+    BodySpec link;
+    char name[32];
+    std::snprintf(name, sizeof name, "/link_%02zu", k);
+    link.name = entity.name + name;
+    link.shape = world.own_shape(std::make_unique<btCylinderShapeX>(btVector3(
+        static_cast<btScalar>(l / 2), static_cast<btScalar>(r), static_cast<btScalar>(r))));
+    link.kind = BodyKind::kDynamic;
+    link.mass_kg = m;
+    // A thin rod: m l^2 / 12 across; its spin about the axis (m r^2 / 2, which no ball joint can
+    // drive) is raised to 1/20 of that to keep the solver well conditioned.
+    const double across = m * (3 * r * r + l * l) / 12.0;
+    link.inertia_kgm2 = Eigen::Vector3d(std::max(m * r * r / 2, across / 20), across, across);
+    link.X_WB =
+        pose_along(exit_W + 0.5 * (trail.joints_m[k] + trail.joints_m[k + 1]), trail.link_axes[k]);
+    link.material = hose_material;
+    link.material_name = p.hose_material;
+    Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
+    along_x.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    auto mesh = std::make_shared<TriangleMesh>();
+    append_mesh(*mesh, make_cylinder_mesh(r, l, 12), along_x);
+    link.visual_mesh = mesh;
+    link.collides = false;
+    port->links.push_back(world.add_body(std::move(link)));
+  }
+
+  // The drogue: origin at the coupling (hose end, centre of mass), +x aft along the drogue axis.
+  const double scale = p.drogue_diameter_m / kAuthoredDiameterM;
+  port->ring_offset_m = kAuthoredCouplingM * scale;
+  const double capture_radius = p.drogue_diameter_m / 2 - 4 * kInch;
+  const double body_length = kAuthoredBodyLengthM * scale;
+  auto compound = std::make_unique<btCompoundShape>();
+  btCollisionShape* coupler = world.own_shape(std::make_unique<btCylinderShapeX>(
+      btVector3(static_cast<btScalar>(body_length / 2), static_cast<btScalar>(capture_radius),
+                static_cast<btScalar>(capture_radius))));
+  compound->addChildShape(btTransform(btQuaternion::getIdentity(),
+                                      btVector3(static_cast<btScalar>(body_length / 2), 0, 0)),
+                          coupler);
+  BodySpec drogue;
+  drogue.name = entity.name + "/drogue";
+  drogue.shape = world.own_shape(std::move(compound));
+  drogue.kind = BodyKind::kDynamic;
+  drogue.mass_kg = p.drogue_mass_kg;
+  const double k2 = kDrogueRadiusOfGyrationM * kDrogueRadiusOfGyrationM;
+  drogue.inertia_kgm2 = Eigen::Vector3d(0.5, 1.0, 1.0) * p.drogue_mass_kg * k2;
+  drogue.X_WB = pose_along(exit_W + trail.joints_m.back(), trail.drogue_axis);
+  drogue.material = scenario.materials.at(p.centre_body_material);
+  drogue.material_name = p.centre_body_material;
+  drogue.visual_mesh = drogue_part("ma3_centre_body.gltf", scale, port->ring_offset_m, entity.name);
+  port->drogue_body = world.add_body(std::move(drogue));
+  const Eigen::Isometry3d X_DR(Eigen::Translation3d(port->ring_offset_m, 0, 0));
+  std::size_t ring = 0;
+  for (auto [part, asset, material] :
+       {std::tuple{"/canopy_ring", "ma3_canopy_ring.gltf", p.ring_material},
+        {"/canopy", "ma3_canopy.gltf", p.canopy_material}}) {
+    BodySpec b;
+    b.name = entity.name + part;
+    b.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.01)));
+    b.kind = BodyKind::kAttached;
+    b.attached_to = port->drogue_body;
+    b.X_PB = X_DR;
+    b.material = scenario.materials.at(material);
+    b.material_name = material;
+    b.visual_mesh = drogue_part(asset, scale, 0.0, entity.name);
+    const std::size_t index = world.add_body(std::move(b));
+    if (ring == 0) ring = index;
+  }
+
+  // Ball joints: tanker exit -> link 0 -> ... -> link N-1 -> drogue coupling.
+  auto pin = [&](std::size_t a, const Eigen::Vector3d& in_a, std::size_t b,
+                 const Eigen::Vector3d& in_b) {
+    auto joint = std::make_unique<btPoint2PointConstraint>(
+        *world.bullet_body(a), *world.bullet_body(b), to_bt(in_a), to_bt(in_b));
+    btPoint2PointConstraint* raw = joint.get();
+    world.add_constraint(std::move(joint), true);
+    return raw;
+  };
+  const auto half = [&](std::size_t k) { return 0.5 * chain.link_lengths_m[k]; };
+  btPoint2PointConstraint* exit_joint =
+      pin(tanker->body, tanker->hose_exit_T_m, port->links[0], Eigen::Vector3d(-half(0), 0, 0));
+  for (std::size_t k = 0; k + 1 < port->links.size(); ++k)
+    pin(port->links[k], Eigen::Vector3d(half(k), 0, 0), port->links[k + 1],
+        Eigen::Vector3d(-half(k + 1), 0, 0));
+  const std::size_t last = port->links.size() - 1;
+  pin(port->links[last], Eigen::Vector3d(half(last), 0, 0), port->drogue_body,
+      Eigen::Vector3d::Zero());
+  port->exit_joint_feedback = std::make_shared<btJointFeedback>();
+  exit_joint->setJointFeedback(port->exit_joint_feedback.get());
+  exit_joint->enableFeedback(true);
+  port->exit_force_n = trail.exit_force_n;
+  for (std::size_t b : port->links) world.bullet_body(b)->setActivationState(DISABLE_DEACTIVATION);
+  world.bullet_body(port->drogue_body)->setActivationState(DISABLE_DEACTIVATION);
+
+  world.add_substep_callback(HoseAerodynamics(p, port, air));
+  world.set_port(entity.name + "/hose", port);
+  const double r_out = p.drogue_diameter_m / 2;
+  world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{
+                                  ring, r_out, {{r_out, r_out - kBandWidthM * scale, 0.0}}}));
+}
+
+}  // namespace
+
+HoseDrogueParams hose_drogue_params(const YAML::Node& n) {
+  HoseDrogueParams p;
+  p.tanker = n["tanker"].as<std::string>();
+  p.length_m = n["length_m"].as<double>();
+  p.links = n["links"].as<int>();
+  p.first_link_m = n["first_link_m"].as<double>();
+  p.linear_density_kgpm = n["linear_density_kgpm"].as<double>();
+  p.outer_radius_m = n["outer_radius_m"].as<double>();
+  p.drogue_mass_kg = n["drogue_mass_kg"].as<double>();
+  p.drogue_diameter_m = n["drogue_diameter_m"].as<double>();
+  p.drogue_cd = n["drogue_cd"].as<double>();
+  if (n["normal_cd"]) p.normal_cd = n["normal_cd"].as<double>();
+  p.aerodynamics = n["aerodynamics"].as<bool>();
+  p.hose_material = n["hose_material"].as<std::string>();
+  p.ring_material = n["ring_material"].as<std::string>();
+  p.canopy_material = n["canopy_material"].as<std::string>();
+  p.centre_body_material = n["centre_body_material"].as<std::string>();
+  return p;
+}
+
+HoseChain hose_chain(const HoseDrogueParams& p) {
+  HoseChain c;
+  c.link_lengths_m.push_back(p.first_link_m);
+  for (int k = 1; k < p.links; ++k)
+    c.link_lengths_m.push_back((p.length_m - p.first_link_m) / (p.links - 1));
+  c.radius_m = p.outer_radius_m;
+  c.linear_density_kgpm = p.linear_density_kgpm;
+  c.fixed_normal_cd = p.normal_cd;
+  c.drogue_mass_kg = p.drogue_mass_kg;
+  c.drogue_diameter_m = p.drogue_diameter_m;
+  c.drogue_cd = p.drogue_cd;
+  c.aerodynamics = p.aerodynamics;
+  return c;
+}
+
+ModelType hose_drogue_model_type() {
+  ModelType type;
+  type.name = "hose_drogue";
+  type.description = "refuelling hose (rigid links, aero loads) and MA-3 drogue behind a tanker";
+  type.resolve_params = resolve;
+  type.build = build;
+  return type;
+}
+
+}  // namespace vtr

@@ -1,0 +1,173 @@
+#include "models/receiver_aircraft.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+
+#include "engine/bullet_convert.h"
+#include "engine/entity_loader.h"
+#include "engine/mesh_primitives.h"
+#include "engine/rotation.h"
+#include "engine/scenario_writer.h"
+#include "engine/world.h"
+
+namespace vtr {
+namespace {
+
+// Airframe proportions (body frame, metres): fuselage 15 m x 1.6 m, wing span 10 m.
+constexpr double kFuselageLength = 15.0, kFuselageRadius = 0.8;
+const Eigen::Vector3d kWingSize{3.5, 10.0, 0.3};
+const Eigen::Vector3d kFinSize{3.0, 0.3, 3.0};
+
+YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
+  ReceiverAircraftParams p;
+  YAML::Node out(YAML::NodeType::Map);
+  auto positive = [&](const char* key, double& value) {
+    value = params.get<double>(key, value);
+    params.check(value > 0.0, key, "must be > 0");
+    out[key] = number_node(value);
+  };
+  positive("mass_kg", p.mass_kg);
+  p.inertia_kgm2 = params.get<Eigen::Vector3d>("inertia_kgm2", p.inertia_kgm2);
+  params.check(p.inertia_kgm2.minCoeff() > 0.0, "inertia_kgm2", "every component must be > 0");
+  out["inertia_kgm2"] = vector_node(p.inertia_kgm2);
+  p.probe_base_xyz_m = params.get<Eigen::Vector3d>("probe_base_xyz_m", p.probe_base_xyz_m);
+  p.probe_tip_xyz_m = params.get<Eigen::Vector3d>("probe_tip_xyz_m", p.probe_tip_xyz_m);
+  params.check(p.probe_tip_xyz_m.x() > p.probe_base_xyz_m.x(), "probe_tip_xyz_m",
+               "the probe tip must lie ahead (+x) of probe_base_xyz_m");
+  out["probe_base_xyz_m"] = vector_node(p.probe_base_xyz_m);
+  out["probe_tip_xyz_m"] = vector_node(p.probe_tip_xyz_m);
+  positive("probe_radius_m", p.probe_radius_m);
+  positive("velocity_time_constant_s", p.velocity_time_constant_s);
+  positive("attitude_time_constant_s", p.attitude_time_constant_s);
+  positive("max_accel_mps2", p.max_accel_mps2);
+  p.body_material = params.get<std::string>("body_material", p.body_material);
+  require_material(params, "body_material", p.body_material, scenario);
+  out["body_material"] = p.body_material;
+  params.reject_unknown_keys();
+  return out;
+}
+
+Eigen::Isometry3d along(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (to - from).normalized())
+          .toRotationMatrix();
+  X.translation() = 0.5 * (from + to);
+  return X;
+}
+
+class Autopilot {
+ public:
+  Autopilot(ReceiverAircraftParams p, std::shared_ptr<ReceiverAircraftPort> port)
+      : p_(std::move(p)), port_(std::move(port)) {}
+
+  void operator()(World& world, double, double) {
+    btRigidBody* body = world.bullet_body(port_->body);
+    const Eigen::Vector3d g = to_eigen(world.dynamics().getGravity());
+    const Eigen::Vector3d v = to_eigen(body->getLinearVelocity());
+    Eigen::Vector3d accel = (port_->velocity_command_W_mps - v) / p_.velocity_time_constant_s;
+    if (accel.norm() > p_.max_accel_mps2) accel *= p_.max_accel_mps2 / accel.norm();
+    body->applyCentralForce(to_bt(p_.mass_kg * (accel - g)));  // lift cancels weight
+
+    // Attitude: hold the heading, bank into the horizontal acceleration (coordinated turn).
+    const Eigen::Matrix3d R_heading =
+        Eigen::AngleAxisd(port_->heading_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double a_left = (R_heading.transpose() * accel).y();
+    const double roll = -std::atan2(a_left, -g.z());
+    const Eigen::Matrix3d R_target =
+        R_heading * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const btMatrix3x3& basis = body->getWorldTransform().getBasis();
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R(i, j) = basis[i][j];
+    const Eigen::AngleAxisd error(R_target * R.transpose());
+    const Eigen::Vector3d w_target = error.angle() * error.axis() / p_.attitude_time_constant_s;
+    const Eigen::Vector3d w = to_eigen(body->getAngularVelocity());
+    const Eigen::Matrix3d I_W = R * p_.inertia_kgm2.asDiagonal() * R.transpose();
+    body->applyTorque(to_bt(I_W * (w_target - w) / (0.25 * p_.attitude_time_constant_s)));
+  }
+
+ private:
+  ReceiverAircraftParams p_;
+  std::shared_ptr<ReceiverAircraftPort> port_;
+};
+
+void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
+  const ReceiverAircraftParams p = receiver_aircraft_params(entity.params);
+  auto compound = std::make_unique<btCompoundShape>();
+  auto child = [&](std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& X) {
+    compound->addChildShape(to_bt(X), world.own_shape(std::move(shape)));
+  };
+  auto mesh = std::make_shared<TriangleMesh>();
+  const Eigen::Isometry3d fuselage = along(Eigen::Vector3d(-kFuselageLength / 2, 0, 0),
+                                           Eigen::Vector3d(kFuselageLength / 2, 0, 0));
+  child(std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(kFuselageRadius),
+                                                     static_cast<btScalar>(kFuselageRadius),
+                                                     static_cast<btScalar>(kFuselageLength / 2))),
+        fuselage);
+  append_mesh(*mesh, make_cylinder_mesh(kFuselageRadius, kFuselageLength, 24), fuselage);
+  const Eigen::Isometry3d wing(Eigen::Translation3d(-1.0, 0, 0));
+  child(std::make_unique<btBoxShape>(to_bt(0.5 * kWingSize)), wing);
+  append_mesh(*mesh, make_box_mesh(kWingSize), wing);
+  const Eigen::Isometry3d fin(Eigen::Translation3d(-6.0, 0, 2.0));
+  child(std::make_unique<btBoxShape>(to_bt(0.5 * kFinSize)), fin);
+  append_mesh(*mesh, make_box_mesh(kFinSize), fin);
+  const double probe_length = (p.probe_tip_xyz_m - p.probe_base_xyz_m).norm();
+  const Eigen::Isometry3d probe = along(p.probe_base_xyz_m, p.probe_tip_xyz_m);
+  child(std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(p.probe_radius_m),
+                                                     static_cast<btScalar>(p.probe_radius_m),
+                                                     static_cast<btScalar>(probe_length / 2))),
+        probe);
+  append_mesh(*mesh, make_cylinder_mesh(p.probe_radius_m, probe_length, 12), probe);
+
+  BodySpec body;
+  body.name = entity.name + "/body";
+  body.shape = world.own_shape(std::move(compound));
+  body.kind = BodyKind::kDynamic;
+  body.mass_kg = p.mass_kg;
+  body.inertia_kgm2 = p.inertia_kgm2;
+  body.X_WB = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
+  body.v_W_mps = entity.linear_velocity_mps;
+  body.material = scenario.materials.at(p.body_material);
+  body.material_name = p.body_material;
+  body.visual_mesh = mesh;
+  auto port = std::make_shared<ReceiverAircraftPort>();
+  port->body = world.add_body(std::move(body));
+  port->probe_tip_B_m = p.probe_tip_xyz_m;
+  port->velocity_command_W_mps = entity.linear_velocity_mps;
+  port->heading_rad = deg_to_rad(entity.pose.rpy_deg.z());
+  world.bullet_body(port->body)->setActivationState(DISABLE_DEACTIVATION);
+  world.add_substep_callback(Autopilot(p, port));
+  world.set_port(entity.name, port);
+}
+
+}  // namespace
+
+ReceiverAircraftParams receiver_aircraft_params(const YAML::Node& n) {
+  ReceiverAircraftParams p;
+  auto vec = [&](const char* key) {
+    return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
+  };
+  p.mass_kg = n["mass_kg"].as<double>();
+  p.inertia_kgm2 = vec("inertia_kgm2");
+  p.probe_base_xyz_m = vec("probe_base_xyz_m");
+  p.probe_tip_xyz_m = vec("probe_tip_xyz_m");
+  p.probe_radius_m = n["probe_radius_m"].as<double>();
+  p.velocity_time_constant_s = n["velocity_time_constant_s"].as<double>();
+  p.attitude_time_constant_s = n["attitude_time_constant_s"].as<double>();
+  p.max_accel_mps2 = n["max_accel_mps2"].as<double>();
+  p.body_material = n["body_material"].as<std::string>();
+  return p;
+}
+
+ModelType receiver_aircraft_model_type() {
+  ModelType type;
+  type.name = "receiver_aircraft";
+  type.description = "probe-equipped receiver: rigid body, first-order velocity/attitude autopilot";
+  type.resolve_params = resolve;
+  type.build = build;
+  return type;
+}
+
+}  // namespace vtr

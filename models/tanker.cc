@@ -1,0 +1,116 @@
+#include "models/tanker.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+
+#include "engine/entity_loader.h"
+#include "engine/mesh_primitives.h"
+#include "engine/rotation.h"
+#include "engine/scenario_writer.h"
+#include "engine/world.h"
+#include "models/air_mass.h"
+#include "models/scripted_part.h"
+
+namespace vtr {
+namespace {
+
+YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
+  TankerParams p;
+  YAML::Node out(YAML::NodeType::Map);
+  p.airspeed_mps = params.get<double>("airspeed_mps", p.airspeed_mps);
+  params.check(p.airspeed_mps > 0.0 && p.airspeed_mps <= 400.0, "airspeed_mps",
+               "must be within (0, 400] m/s");
+  p.altitude_m = params.get<double>("altitude_m", p.altitude_m);
+  params.check(p.altitude_m >= 0.0 && p.altitude_m <= 20000.0, "altitude_m",
+               "must be within [0, 20000] metres (the ISA model's range)");
+  p.heading_deg = params.get<double>("heading_deg", p.heading_deg);
+  p.hose_exit_xyz_m = params.get<Eigen::Vector3d>("hose_exit_xyz_m", p.hose_exit_xyz_m);
+  p.body_material = params.get<std::string>("body_material", p.body_material);
+  require_material(params, "body_material", p.body_material, scenario);
+  p.mesh = params.get<bool>("mesh", p.mesh);
+  params.reject_unknown_keys();
+  out["airspeed_mps"] = number_node(p.airspeed_mps);
+  out["altitude_m"] = number_node(p.altitude_m);
+  out["heading_deg"] = number_node(p.heading_deg);
+  out["hose_exit_xyz_m"] = vector_node(p.hose_exit_xyz_m);
+  out["body_material"] = p.body_material;
+  out["mesh"] = p.mesh;
+  return out;
+}
+
+// A generic high-wing tanker, authored from primitives in the body frame (x forward, z up):
+// fuselage 40 m x 4 m, wing span 44 m, tailplane and fin, a drogue-hose unit fairing under the
+// tail.
+TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
+  TriangleMesh mesh;
+  Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
+  along_x.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  append_mesh(mesh, make_cylinder_mesh(2.0, 40.0, 24), along_x);
+  auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
+    append_mesh(mesh, make_box_mesh(size), Eigen::Isometry3d(Eigen::Translation3d(at)));
+  };
+  box({6.0, 44.0, 0.6}, {2.0, 0.0, 1.2});                            // wing
+  box({4.0, 16.0, 0.4}, {-17.5, 0.0, 1.5});                          // tailplane
+  box({5.0, 0.5, 7.0}, {-17.5, 0.0, 5.0});                           // fin
+  box({3.0, 1.2, 1.0}, hose_exit + Eigen::Vector3d(1.6, 0.0, 0.6));  // hose-drum unit fairing
+  return mesh;
+}
+
+void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
+  const TankerParams p = tanker_params(entity.params);
+  const double yaw = deg_to_rad(90.0 - p.heading_deg);
+  auto air = std::make_shared<AirMass>();
+  air->air = isa_air(p.altitude_m);
+  air->airspeed_mps = p.airspeed_mps;
+  air->altitude_m = p.altitude_m;
+  air->R_WT = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const TurbulenceSpec& turbulence = scenario.environment.turbulence;
+  if (turbulence.model == "dryden") {
+    TurbulenceSeverity severity = TurbulenceSeverity::kLight;
+    if (turbulence.severity == "moderate") severity = TurbulenceSeverity::kModerate;
+    if (turbulence.severity == "severe") severity = TurbulenceSeverity::kSevere;
+    const double h = scenario.physics.dt_s / scenario.physics.substeps;
+    air->turbulence = std::make_shared<DrydenGust>(dryden_scales(p.altitude_m, severity),
+                                                   p.airspeed_mps, h, scenario.seed, "turbulence");
+    // MIL-F-8785C components: u along the flight path, v to the right, w down.
+    world.add_substep_callback([air](World&, double, double) {
+      const Eigen::Vector3d& g = air->turbulence->step();
+      air->gust_W_mps = air->R_WT * Eigen::Vector3d(g.x(), -g.y(), -g.z());
+    });
+  }
+  world.set_port("air", air);
+
+  EntitySpec level = entity;
+  level.pose.rpy_deg = {0.0, 0.0, rad_to_deg(yaw)};
+  btCollisionShape* shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(1.0)));
+  std::shared_ptr<const TriangleMesh> visual;
+  if (p.mesh) visual = std::make_shared<const TriangleMesh>(tanker_mesh(p.hose_exit_xyz_m));
+  const std::size_t body = add_scripted_part(world, entity.name + "/body", shape, visual,
+                                             p.body_material, level, MotionSpec{}, scenario);
+  world.set_port(entity.name, std::make_shared<TankerPort>(TankerPort{body, p.hose_exit_xyz_m}));
+}
+
+}  // namespace
+
+TankerParams tanker_params(const YAML::Node& n) {
+  TankerParams p;
+  p.airspeed_mps = n["airspeed_mps"].as<double>();
+  p.altitude_m = n["altitude_m"].as<double>();
+  p.heading_deg = n["heading_deg"].as<double>();
+  for (int i = 0; i < 3; ++i) p.hose_exit_xyz_m(i) = n["hose_exit_xyz_m"][i].as<double>();
+  p.body_material = n["body_material"].as<std::string>();
+  p.mesh = n["mesh"].as<bool>();
+  return p;
+}
+
+ModelType tanker_model_type() {
+  ModelType type;
+  type.name = "tanker";
+  type.description = "tanker in straight, level flight: hose exit, ISA air, Dryden turbulence";
+  type.resolve_params = resolve;
+  type.build = build;
+  return type;
+}
+
+}  // namespace vtr

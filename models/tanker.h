@@ -1,0 +1,41 @@
+// `model: tanker` — the tanker in straight, level flight: a kinematic body (it pushes, is never
+// pushed) with the hose exit point, the ISA air at its altitude and, with
+// environment.turbulence.model: dryden, the MIL-F-8785C gust field. Publishes World ports
+// "air" (AirMass) and "ENTITY" (TankerPort). The world frame is the tanker's trim frame (see
+// models/air_mass.h): the tanker stands still in it at the entity's pose.xyz_m.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "engine/extensions.h"
+
+namespace vtr {
+
+/// Resolved parameters.
+struct TankerParams {
+  double airspeed_mps = 120.0;  ///< true airspeed, m/s (RflySimAAR default)
+  double altitude_m = 3000.0;   ///< pressure altitude for the ISA air and the Dryden scales, m
+  /// Compass heading of the flight path, degrees (0 north = world +y, 90 east = world +x; the
+  /// body yaw is 90 - heading). The entity's pose.rpy_deg is not used: the tanker flies level.
+  double heading_deg = 90.0;
+  /// Where the hose leaves the tanker (the drogue-hose unit's exit), tanker body frame (x forward,
+  /// y left, z up), metres.
+  Eigen::Vector3d hose_exit_xyz_m{-19.0, 0.0, -2.4};
+  std::string body_material = "default";  ///< material of the tanker mesh
+  bool mesh = true;                       ///< false: the tanker is invisible to the sensors
+};
+
+/// Reads resolved params (as produced by the model type's resolver).
+TankerParams tanker_params(const YAML::Node& params);
+
+/// What a tanker tells the hose: published as World port "ENTITY".
+struct TankerPort {
+  std::size_t body = 0;                                     ///< the tanker's body (ENTITY/body)
+  Eigen::Vector3d hose_exit_T_m = Eigen::Vector3d::Zero();  ///< hose exit, tanker frame, metres
+};
+
+/// The registry entry. Part: ENTITY/body.
+ModelType tanker_model_type();
+
+}  // namespace vtr

@@ -1,0 +1,237 @@
+#include "pipelines/probe_drogue_approach.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/probe_drogue_guidance.h"
+#include "engine/atomic_file.h"
+#include "engine/input_error.h"
+#include "engine/number_format.h"
+#include "engine/scenario_writer.h"
+#include "models/drogue_target.h"
+#include "models/hose_drogue.h"
+#include "models/receiver_aircraft.h"
+#include "perception/drogue_centre.h"
+#include "perception/pixel_projection.h"
+#include "pipelines/catch_criteria.h"
+#include "pipelines/drogue_overlay.h"
+#include "pipelines/estimate_log.h"
+#include "pipelines/hose_trail_monitor.h"
+#include "pipelines/pipeline_config.h"
+#include "sensors/flash_lidar_sensor.h"
+
+namespace vtr {
+namespace {
+
+constexpr double kInch = 0.0254;
+
+struct ApproachParams {
+  std::string sensor, receiver, drogue;
+  DrogueCentreParams perception;
+  ProbeDrogueGuidanceParams guidance;
+  CatchCriteriaParams catch_criteria;
+  double end_after_contact_s = 2.0;
+};
+
+// Every guidance setting: (key, member).
+std::vector<std::pair<const char*, double ProbeDrogueGuidanceParams::*>> guidance_keys() {
+  using G = ProbeDrogueGuidanceParams;
+  return {{"precontact_distance_m", &G::precontact_distance_m},
+          {"station_tolerance_m", &G::station_tolerance_m},
+          {"closure_speed_mps", &G::closure_speed_mps},
+          {"approach_speed_mps", &G::approach_speed_mps},
+          {"along_gain_per_s", &G::along_gain_per_s},
+          {"cross_gain_per_s", &G::cross_gain_per_s},
+          {"max_cross_speed_mps", &G::max_cross_speed_mps},
+          {"push_in_s", &G::push_in_s},
+          {"smoothing_time_s", &G::smoothing_time_s}};
+}
+
+YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
+  YAML::Node out(YAML::NodeType::Map);
+  const std::string sensor = item.require<std::string>("sensor");
+  const auto it = std::find_if(scenario.sensors.begin(), scenario.sensors.end(),
+                               [&](const SensorSpec& s) { return s.name == sensor; });
+  if (it == scenario.sensors.end() || it->type != "flash_lidar")
+    item.child("sensor").fail("no flash_lidar sensor named '" + sensor + "'");
+  out["sensor"] = sensor;
+  out["receiver"] = require_entity(item, "receiver", {"receiver_aircraft"}, scenario);
+  const std::string drogue = require_entity(item, "drogue", {"hose_drogue"}, scenario);
+  out["drogue"] = drogue;
+  ApproachParams p;
+  out["perception"] = resolve_drogue_perception(item.child_or_null("perception"), p.perception);
+  const ConfigNode g = item.child_or_null("guidance");
+  g.expect_map();
+  YAML::Node guidance(YAML::NodeType::Map);
+  for (auto [key, member] : guidance_keys()) positive_param(g, key, p.guidance.*member, guidance);
+  p.guidance.settle_s = g.get<double>("settle_s", p.guidance.settle_s);
+  g.check(p.guidance.settle_s >= 0.0, "settle_s", "must be >= 0 seconds");
+  guidance["settle_s"] = number_node(p.guidance.settle_s);
+  g.reject_unknown_keys();
+  out["guidance"] = guidance;
+  const ConfigNode c = item.child_or_null("catch");
+  c.expect_map();
+  p.catch_criteria.capture_radius_m =
+      0.5 * scenario.find_entity(drogue)->params["drogue_diameter_m"].as<double>() - 4 * kInch;
+  YAML::Node catch_out(YAML::NodeType::Map);
+  positive_param(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
+  positive_param(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
+  c.reject_unknown_keys();
+  out["catch"] = catch_out;
+  p.end_after_contact_s = item.get<double>("end_after_contact_s", p.end_after_contact_s);
+  item.check(p.end_after_contact_s >= 0.0, "end_after_contact_s", "must be >= 0 seconds");
+  out["end_after_contact_s"] = number_node(p.end_after_contact_s);
+  return out;
+}
+
+ApproachParams params_from_yaml(const YAML::Node& n) {
+  ApproachParams p;
+  p.sensor = n["sensor"].as<std::string>();
+  p.receiver = n["receiver"].as<std::string>();
+  p.drogue = n["drogue"].as<std::string>();
+  p.perception = drogue_perception_from_yaml(n["perception"]);
+  for (auto [key, member] : guidance_keys()) p.guidance.*member = n["guidance"][key].as<double>();
+  p.guidance.settle_s = n["guidance"]["settle_s"].as<double>();
+  p.catch_criteria.capture_radius_m = n["catch"]["capture_radius_m"].as<double>();
+  p.catch_criteria.tube_length_m = n["catch"]["tube_length_m"].as<double>();
+  p.end_after_contact_s = n["end_after_contact_s"].as<double>();
+  return p;
+}
+
+class ProbeDrogueApproach final : public SimPipeline {
+ public:
+  ProbeDrogueApproach(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
+      : name_(spec.name),
+        p_(params_from_yaml(spec.params)),
+        guidance_(p_.guidance),
+        judge_(p_.catch_criteria),
+        monitor_(world, p_.drogue, runtime.scenario, runtime.run_dir + "/hose.csv"),
+        overlay_(runtime.scenario.record.overlay) {
+    lidar_ = dynamic_cast<FlashLidarSensor*>(runtime.find_sensor(p_.sensor));
+    receiver_ = world.port<ReceiverAircraftPort>(p_.receiver);
+    drogue_ = world.port<DrogueTarget>(p_.drogue);
+    hose_ = world.port<HoseDroguePort>(p_.drogue + "/hose");
+    if (lidar_ == nullptr || !receiver_ || !drogue_ || !hose_)
+      throw RunFailure("pipeline '" + name_ + "': sensor, receiver or drogue port missing");
+    overlay_ = overlay_ && lidar_->params().record;
+    estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
+    estimates_->stream()
+        << "t_s,frame,phase,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,x_W_m,y_W_m,"
+           "z_W_m,true_u_px,true_v_px,true_x_W_m,true_y_W_m,true_z_W_m,true_range_m,"
+           "centre_error_px,centre_error_m,probe_along_m,probe_radial_m,cmd_vx_mps,cmd_vy_mps,"
+           "cmd_vz_mps\n";
+  }
+
+  const std::string& name() const override { return name_; }
+
+  void after_step(World& world) override {
+    const double t = world.time_s();
+    const Eigen::Isometry3d X_WR = world.state(drogue_->body).pose();
+    const Eigen::Vector3d tip_W = world.state(receiver_->body).pose() * receiver_->probe_tip_B_m;
+    const double previous_along = judge_.along_m();
+    const bool crossed = judge_.crossing_s().has_value();
+    judge_.update(t, tip_W, X_WR);
+    if (!crossed && judge_.crossing_s() && world.step_index() > 0)
+      closure_rate_mps_ = (previous_along - judge_.along_m()) / world.dt_s();
+    monitor_.sample(world);
+    if (lidar_->frame_count() != frames_seen_) {
+      frames_seen_ = lidar_->frame_count();
+      on_frame(world, lidar_->last_frame(), X_WR, tip_W);
+    }
+    if (guidance_.closure_started_s()) monitor_.end_free_trail(*guidance_.closure_started_s());
+    finished_ = judge_.crossing_s() && t >= *judge_.crossing_s() + p_.end_after_contact_s - 1e-9;
+  }
+
+  bool finished() const override { return finished_; }
+
+  nlohmann::json finish(const World&) override {
+    estimates_->commit();
+    monitor_.commit();
+    nlohmann::json m = monitor_.metrics();
+    m["outcome"] = judge_.outcome();
+    m["miss_distance_m"] = number_or_null(judge_.miss_distance_m());
+    m["closure_rate_mps_at_contact"] = number_or_null(closure_rate_mps_);
+    m["time_to_contact_s"] = number_or_null(judge_.crossing_s());
+    m["closure_started_s"] = number_or_null(guidance_.closure_started_s());
+    m["left_tube"] = judge_.left_tube();
+    m["capture_radius_m"] = p_.catch_criteria.capture_radius_m;
+    log_.write_metrics(m);
+    m["final_phase"] = refuelling_phase_name(guidance_.phase());
+    return m;
+  }
+
+ private:
+  void on_frame(World& world, const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WR,
+                const Eigen::Vector3d& tip_W) {
+    const Eigen::Isometry3d X_WS = lidar_->pose_in_world(world);
+    const DrogueCentreEstimate estimate = estimate_drogue_centre(frame, p_.perception);
+    DrogueFix fix;
+    fix.stamp_s = frame.stamp_s;
+    fix.valid = estimate.valid;
+    const Eigen::Vector3d p_W = X_WS * estimate.centre_S_m;
+    fix.p_N_m = p_W;
+    ReceiverNavigation nav;
+    nav.p_probe_tip_N_m = tip_W;
+    nav.track_axis_N = world.state(hose_->tanker_body).pose().linear().col(0);
+    const RefuellingPhase phase = guidance_.phase();
+    const Eigen::Vector3d command = guidance_.update(fix, nav);
+    receiver_->velocity_command_W_mps = command;
+
+    const Eigen::Vector3d p_S = X_WS.inverse() * X_WR.translation();
+    const Eigen::Vector2d uv = project_to_pixel(frame, p_S);
+    double err_px = NAN, err_m = NAN;
+    if (estimate.valid) {
+      err_px = (estimate.centre_px - uv).norm();
+      err_m = (p_W - X_WR.translation()).norm();
+    }
+    log_.add(estimate.valid, err_px, err_m);
+    const auto num = csv_number;
+    std::ostream& out = estimates_->stream();
+    out << format_number(frame.stamp_s) << ',' << frame.sequence << ','
+        << refuelling_phase_name(phase) << ',' << estimate.valid << ',' << estimate.pixels_passed
+        << ',' << estimate.inliers << ',';
+    EstimateLog::write_estimate_cells(out, estimate, p_W);
+    const Eigen::Vector3d& truth = X_WR.translation();
+    out << num(uv.x()) << ',' << num(uv.y()) << ',' << num(truth.x()) << ',' << num(truth.y())
+        << ',' << num(truth.z()) << ',' << num(p_S.norm()) << ',' << num(err_px) << ','
+        << num(err_m) << ',' << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
+        << num(command.x()) << ',' << num(command.y()) << ',' << num(command.z()) << '\n';
+    if (overlay_ && lidar_->records(frame.sequence)) {
+      write_file_atomic(lidar_->frame_file(frame.sequence, "_overlay.png"),
+                        drogue_overlay_png(frame, estimate));
+    }
+  }
+
+  std::string name_;
+  ApproachParams p_;
+  ProbeDrogueGuidance guidance_;
+  CatchJudge judge_;
+  HoseTrailMonitor monitor_;
+  bool overlay_;
+  FlashLidarSensor* lidar_ = nullptr;
+  std::shared_ptr<ReceiverAircraftPort> receiver_;
+  std::shared_ptr<DrogueTarget> drogue_;
+  std::shared_ptr<HoseDroguePort> hose_;
+  std::unique_ptr<StreamedFile> estimates_;
+  std::uint64_t frames_seen_ = 0;
+  bool finished_ = false;
+  std::optional<double> closure_rate_mps_;
+  EstimateLog log_;
+};
+
+}  // namespace
+
+void register_probe_drogue_approach(Extensions& extensions) {
+  ComponentType type;
+  type.name = "probe_drogue_approach";
+  type.description =
+      "airborne probe and drogue: nose LiDAR -> Sec. 3.4 estimator -> guidance -> receiver";
+  type.resolve = resolve;
+  type.create_pipeline = [](const PipelineSpec& spec, World& world, PipelineRuntime& runtime) {
+    return std::unique_ptr<SimPipeline>(
+        std::make_unique<ProbeDrogueApproach>(spec, world, runtime));
+  };
+  extensions.pipelines.add(std::move(type));
+}
+
+}  // namespace vtr

@@ -1,0 +1,81 @@
+// The airborne probe-and-drogue loop (issue 6): the shipped calm scenario captures at the
+// RflySimAAR defaults, its hose trail is the published one, the receiver is flown (its
+// acceleration stays within the autopilot's limit) and contact pushes the drogue forward; bad
+// hose input names the file, line and key.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "engine/csv_table.h"
+#include "engine/runner.h"
+#include "engine/scenario_loader.h"
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+TEST(Airborne, CalmAirCapturesAtTheRflySimDefaults) {
+  const Scenario s =
+      load_scenario_file(std::string(VTR_SOURCE_DIR) + "/scenarios/airborne_probe_drogue_calm.yaml",
+                         ScenarioOverrides{}, test::extensions());
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(s, "airborne-calm", &dir);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  const nlohmann::json& m = summary.metrics;
+  EXPECT_EQ(m["outcome"], "captured") << m.dump();
+  EXPECT_NEAR(m["capture_radius_m"].get<double>(), 0.305 - 0.1016, 1e-12);
+  EXPECT_LT(m["miss_distance_m"].get<double>(), 0.1);
+  EXPECT_GE(m["closure_rate_mps_at_contact"].get<double>(), 1.0);
+  EXPECT_LE(m["closure_rate_mps_at_contact"].get<double>(), 1.5);
+  EXPECT_EQ(m["final_phase"], "done");
+  EXPECT_GT(m["detection_rate"].get<double>(), 0.8);
+  const nlohmann::json& trail = m["drogue_trail_m"];
+  EXPECT_GE(trail["aft"].get<double>(), 14.05);
+  EXPECT_LE(trail["aft"].get<double>(), 14.35);
+  EXPECT_NEAR(trail["below"].get<double>(), 5.1, 0.3);
+  EXPECT_NEAR(trail["right"].get<double>(), 0.0, 1e-3);
+  EXPECT_LT(m["drogue_motion_rms_m"].get<double>(), 0.01);  // calm air, before closure
+  EXPECT_NEAR(m["hose_tension_tanker_n"].get<double>(), 1827.0, 30.0);
+
+  // Contact pushes the drogue forward (the hose goes slack) in the second after the crossing.
+  const CsvTable hose = read_csv_file(dir + "/hose.csv");
+  const double contact_s = m["time_to_contact_s"].get<double>();
+  const std::vector<double> t_hose = hose.numbers("t_s"), aft = hose.numbers("drogue_aft_m");
+  double least_aft = 1e9;
+  for (std::size_t r = 0; r < t_hose.size(); ++r)
+    if (t_hose[r] > contact_s && t_hose[r] < contact_s + 1.5)
+      least_aft = std::min(least_aft, aft[r]);
+  EXPECT_LT(least_aft, trail["aft"].get<double>() - 0.3);
+
+  // The receiver is flown, never placed: finite-difference acceleration within the 3 m/s^2 limit.
+  const CsvTable truth = read_csv_file(dir + "/truth.csv");
+  const std::vector<double> vx = truth.numbers("receiver/body.vx_mps"),
+                            vy = truth.numbers("receiver/body.vy_mps"),
+                            vz = truth.numbers("receiver/body.vz_mps");
+  double worst = 0.0;
+  for (std::size_t r = 1; r < vx.size(); ++r) {
+    const Eigen::Vector3d dv(vx[r] - vx[r - 1], vy[r] - vy[r - 1], vz[r] - vz[r - 1]);
+    worst = std::max(worst, dv.norm() / 0.02);
+  }
+  EXPECT_LT(worst, 3.2);
+  EXPECT_GT(worst, 0.1);
+}
+
+TEST(Airborne, HoseWithoutATankerIsRejectedAtItsKey) {
+  const std::string dir = test::make_temp_dir("airborne-bad");
+  const std::string path = dir + "/bad.yaml";
+  std::ofstream(path) << "name: bad\nentities:\n  - name: hose\n    model: hose_drogue\n"
+                         "    params: {tanker: tanekr}\n";
+  std::string out;
+  const int code = test::run_shell(std::string(VTR_BINARY) + " validate " + path + " 2>&1", &out);
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_NE(out.find("bad.yaml:5:"), std::string::npos) << out;
+  EXPECT_NE(out.find("entities.hose.params.tanker"), std::string::npos) << out;
+  EXPECT_NE(out.find("no tanker entity named 'tanekr'"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace vtr
