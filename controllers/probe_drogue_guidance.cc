@@ -56,8 +56,8 @@ Eigen::Vector3d ProbeDrogueGuidance::update(const DrogueFix& fix, const Receiver
   const Eigen::Vector3d& x = nav.track_axis_N;
   const Eigen::Vector3d error = p_hat_ - nav.p_probe_tip_N_m;
   const double along = error.dot(x);  // > 0: the drogue is ahead of the probe tip
-  const Eigen::Vector3d cross = error - along * x;
   const Eigen::Vector3d v_cross_drogue = v_hat_ - v_hat_.dot(x) * x;
+  const Eigen::Vector3d cross = error - along * x + p_.lead_time_s * v_cross_drogue;
   Eigen::Vector3d v_cross =
       limit_norm(p_.cross_gain_per_s * cross + v_cross_drogue, p_.max_cross_speed_mps);
 

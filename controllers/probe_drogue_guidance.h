@@ -30,6 +30,7 @@ struct ProbeDrogueGuidanceParams {
   double max_cross_speed_mps = 2.5;     ///< lateral / vertical speed limit, m/s
   double push_in_s = 1.5;               ///< keep closing this long after contact, seconds
   double smoothing_time_s = 0.25;       ///< alpha-beta time constant of the drogue estimate, s
+  double lead_time_s = 0.0;  ///< aim across the track where the drogue will be this long ahead, s
 };
 
 /// One drogue fix in the navigation frame N (the receiver's INS frame), metres.

@@ -1,5 +1,6 @@
 #include "models/hose_drogue.h"
 
+#include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -70,6 +71,11 @@ YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
   }
   p.aerodynamics = params.get<bool>("aerodynamics", p.aerodynamics);
   out["aerodynamics"] = p.aerodynamics;
+  p.reel_take_up = params.get<bool>("reel_take_up", p.reel_take_up);
+  out["reel_take_up"] = p.reel_take_up;
+  positive("reel_mass_kg", p.reel_mass_kg);
+  positive("reel_tension_n", p.reel_tension_n);
+  positive("reel_travel_m", p.reel_travel_m);
   for (auto [key, value] : {std::pair{"hose_material", &p.hose_material},
                             {"ring_material", &p.ring_material},
                             {"canopy_material", &p.canopy_material},
@@ -117,6 +123,12 @@ class HoseAerodynamics {
     *port_->exit_joint_feedback = btJointFeedback();
     btRigidBody* drogue = world.bullet_body(port_->drogue_body);
     drogue->applyCentralForce(to_bt(port_->external_drogue_force_n));
+    if (port_->reel_body) {
+      // Take-up pulls the carriage forward, into the tanker.
+      const Eigen::Vector3d forward = world.state(port_->tanker_body).pose().linear().col(0);
+      world.bullet_body(*port_->reel_body)
+          ->applyCentralForce(to_bt(port_->reel_tension_n * forward));
+    }
     if (!p_.aerodynamics) return;
     const Eigen::Vector3d wind = air_->wind_W_mps();
     const AirProperties& a = air_->air;
@@ -231,7 +243,41 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     if (ring == 0) ring = index;
   }
 
-  // Ball joints: tanker exit -> link 0 -> ... -> link N-1 -> drogue coupling.
+  // The hose leaves from the tanker itself, or from a reel carriage sliding along the tanker's
+  // axis (slider x = aft; position 0 = fully paid out at the exit, down to -travel).
+  std::size_t hose_root = tanker->body;
+  Eigen::Vector3d root_pivot = tanker->hose_exit_T_m;
+  if (p.reel_take_up) {
+    const Eigen::Matrix3d R_TS =
+        Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    BodySpec reel;
+    reel.name = entity.name + "/reel";
+    reel.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.1)));
+    reel.kind = BodyKind::kDynamic;
+    reel.mass_kg = p.reel_mass_kg;
+    reel.inertia_kgm2 = Eigen::Vector3d::Constant(p.reel_mass_kg * 0.01);
+    Eigen::Isometry3d frame_T = Eigen::Isometry3d::Identity();
+    frame_T.linear() = R_TS;
+    frame_T.translation() = tanker->hose_exit_T_m;
+    reel.X_WB = X_WT * frame_T;
+    reel.collides = false;
+    port->reel_body = world.add_body(std::move(reel));
+    port->reel_tension_n = p.reel_tension_n;
+    btRigidBody* reel_body = world.bullet_body(*port->reel_body);
+    reel_body->setActivationState(DISABLE_DEACTIVATION);
+    auto slider =
+        std::make_unique<btSliderConstraint>(*world.bullet_body(tanker->body), *reel_body,
+                                             to_bt(frame_T), btTransform::getIdentity(), true);
+    slider->setLowerLinLimit(static_cast<btScalar>(-p.reel_travel_m));
+    slider->setUpperLinLimit(0);
+    slider->setLowerAngLimit(0);
+    slider->setUpperAngLimit(0);
+    world.add_constraint(std::move(slider), true);
+    hose_root = *port->reel_body;
+    root_pivot = Eigen::Vector3d::Zero();
+  }
+
+  // Ball joints: hose root -> link 0 -> ... -> link N-1 -> drogue coupling.
   auto pin = [&](std::size_t a, const Eigen::Vector3d& in_a, std::size_t b,
                  const Eigen::Vector3d& in_b) {
     auto joint = std::make_unique<btPoint2PointConstraint>(
@@ -242,7 +288,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   };
   const auto half = [&](std::size_t k) { return 0.5 * chain.link_lengths_m[k]; };
   btPoint2PointConstraint* exit_joint =
-      pin(tanker->body, tanker->hose_exit_T_m, port->links[0], Eigen::Vector3d(-half(0), 0, 0));
+      pin(hose_root, root_pivot, port->links[0], Eigen::Vector3d(-half(0), 0, 0));
   for (std::size_t k = 0; k + 1 < port->links.size(); ++k)
     pin(port->links[k], Eigen::Vector3d(half(k), 0, 0), port->links[k + 1],
         Eigen::Vector3d(-half(k + 1), 0, 0));
@@ -278,6 +324,10 @@ HoseDrogueParams hose_drogue_params(const YAML::Node& n) {
   p.drogue_cd = n["drogue_cd"].as<double>();
   if (n["normal_cd"]) p.normal_cd = n["normal_cd"].as<double>();
   p.aerodynamics = n["aerodynamics"].as<bool>();
+  p.reel_take_up = n["reel_take_up"].as<bool>();
+  p.reel_mass_kg = n["reel_mass_kg"].as<double>();
+  p.reel_tension_n = n["reel_tension_n"].as<double>();
+  p.reel_travel_m = n["reel_travel_m"].as<double>();
   p.hose_material = n["hose_material"].as<std::string>();
   p.ring_material = n["ring_material"].as<std::string>();
   p.canopy_material = n["canopy_material"].as<std::string>();

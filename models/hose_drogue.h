@@ -21,18 +21,26 @@ namespace vtr {
 
 /// Resolved parameters.
 struct HoseDrogueParams {
-  std::string tanker;                       ///< the tanker entity (defined above this one)
-  double length_m = 15.0;                   ///< hose length, metres
-  int links = 10;                           ///< number of rigid links N (1..200)
-  double first_link_m = 2.0;                ///< length of the link at the tanker (the rest share
-                                            ///< length_m - first_link_m equally), metres
-  double linear_density_kgpm = 4.1;         ///< hose mass per length, kg/m
-  double outer_radius_m = 0.0336;           ///< hose outer radius, metres
-  double drogue_mass_kg = 29.5;             ///< kg
-  double drogue_diameter_m = 0.61;          ///< canopy ring outer diameter, metres
-  double drogue_cd = 0.8;                   ///< drogue drag coefficient on pi D^2 / 4
-  std::optional<double> normal_cd;          ///< fixes the hose cross-flow C_d (else Reynolds law)
-  bool aerodynamics = true;                 ///< false: no hose or drogue air loads (energy checks)
+  std::string tanker;                ///< the tanker entity (defined above this one)
+  double length_m = 15.0;            ///< hose length, metres
+  int links = 10;                    ///< number of rigid links N (1..200)
+  double first_link_m = 2.0;         ///< length of the link at the tanker (the rest share
+                                     ///< length_m - first_link_m equally), metres
+  double linear_density_kgpm = 4.1;  ///< hose mass per length, kg/m
+  double outer_radius_m = 0.0336;    ///< hose outer radius, metres
+  double drogue_mass_kg = 29.5;      ///< kg
+  double drogue_diameter_m = 0.61;   ///< canopy ring outer diameter, metres
+  double drogue_cd = 0.8;            ///< drogue drag coefficient on pi D^2 / 4
+  std::optional<double> normal_cd;   ///< fixes the hose cross-flow C_d (else Reynolds law)
+  bool aerodynamics = true;          ///< false: no hose or drogue air loads (energy checks)
+  /// Hose-drum take-up: the hose leaves from a reel carriage of equivalent mass reel_mass_kg that
+  /// slides along the exit direction (up to reel_travel_m into the tanker) and is pulled in with
+  /// reel_tension_n. In trail the hose tension holds it against its stop; when the probe pushes
+  /// the drogue and the tension falls, the reel takes up the slack.
+  bool reel_take_up = false;
+  double reel_mass_kg = 68.0;               ///< equivalent mass of the drum, kg (RflySimAAR)
+  double reel_tension_n = 1610.0;           ///< take-up force, newtons (RflySimAAR initial tension)
+  double reel_travel_m = 5.0;               ///< how far the reel can take the hose in, metres
   std::string hose_material = "default";    ///< what the LiDAR sees of the hose
   std::string ring_material = "default";    ///< the canopy ring band
   std::string canopy_material = "default";  ///< the canopy fabric
@@ -60,6 +68,8 @@ struct HoseDroguePort {
   /// Force the hose pulls on the tanker at the exit during the last substep, world frame, N.
   Eigen::Vector3d exit_force_n = Eigen::Vector3d::Zero();
   std::shared_ptr<btJointFeedback> exit_joint_feedback;  ///< Bullet's record of that joint
+  std::optional<std::size_t> reel_body;                  ///< the reel carriage (reel_take_up only)
+  double reel_tension_n = 0.0;                           ///< take-up force on the carriage, newtons
 };
 
 /// The registry entry. Parts: ENTITY/link_00 .. link_NN (dynamic cylinders, no collisions),

@@ -17,7 +17,7 @@ HoseTrailMonitor::HoseTrailMonitor(const World& world, const std::string& hose_e
   if (!hose_) throw RunFailure("no hose_drogue entity '" + hose_entity + "' in the world");
   csv_ = std::make_unique<StreamedFile>(csv_path);
   std::ostream& out = csv_->stream();
-  out << "t_s,drogue_aft_m,drogue_right_m,drogue_below_m,exit_tension_n";
+  out << "t_s,drogue_aft_m,drogue_right_m,drogue_below_m,exit_tension_n,reel_taken_up_m";
   for (std::size_t k = 0; k < hose_->links.size(); ++k) out << ",link_" << k << "_pitch_deg";
   out << '\n';
 }
@@ -31,6 +31,8 @@ HoseTrailMonitor::Sample HoseTrailMonitor::measure(const World& world) const {
   s.t_s = world.time_s();
   s.offset_m = -d_T;
   s.tension_n = hose_->exit_force_n.norm();
+  s.reel_taken_up_m =
+      hose_->reel_body ? (R_TW * (world.state(*hose_->reel_body).p_WB_m - exit_W)).x() : 0.0;
   for (std::size_t link : hose_->links) {
     const Eigen::Vector3d axis = R_TW * world.state(link).pose().linear().col(0);
     s.pitch_deg.push_back(std::atan2(-axis.z(), axis.head<2>().norm()) * 180.0 / M_PI);
@@ -44,7 +46,7 @@ void HoseTrailMonitor::sample(const World& world) {
     std::ostream& out = csv_->stream();
     out << format_number(s.t_s) << ',' << format_number(s.offset_m.x()) << ','
         << format_number(s.offset_m.y()) << ',' << format_number(s.offset_m.z()) << ','
-        << format_number(s.tension_n);
+        << format_number(s.tension_n) << ',' << format_number(s.reel_taken_up_m);
     for (double p : s.pitch_deg) out << ',' << format_number(p);
     out << '\n';
   }

@@ -41,6 +41,7 @@ class HoseTrailMonitor {
     double t_s;
     Eigen::Vector3d offset_m;  // aft, right, below
     double tension_n;
+    double reel_taken_up_m;  // hose the reel has taken in, metres
     std::vector<double> pitch_deg;
   };
   Sample measure(const World& world) const;

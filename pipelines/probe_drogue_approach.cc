@@ -64,9 +64,12 @@ YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
   g.expect_map();
   YAML::Node guidance(YAML::NodeType::Map);
   for (auto [key, member] : guidance_keys()) positive_param(g, key, p.guidance.*member, guidance);
-  p.guidance.settle_s = g.get<double>("settle_s", p.guidance.settle_s);
-  g.check(p.guidance.settle_s >= 0.0, "settle_s", "must be >= 0 seconds");
-  guidance["settle_s"] = number_node(p.guidance.settle_s);
+  for (auto [key, member] : {std::pair{"settle_s", &ProbeDrogueGuidanceParams::settle_s},
+                             {"lead_time_s", &ProbeDrogueGuidanceParams::lead_time_s}}) {
+    p.guidance.*member = g.get<double>(key, p.guidance.*member);
+    g.check(p.guidance.*member >= 0.0, key, "must be >= 0 seconds");
+    guidance[key] = number_node(p.guidance.*member);
+  }
   g.reject_unknown_keys();
   out["guidance"] = guidance;
   const ConfigNode c = item.child_or_null("catch");
@@ -92,6 +95,7 @@ ApproachParams params_from_yaml(const YAML::Node& n) {
   p.perception = drogue_perception_from_yaml(n["perception"]);
   for (auto [key, member] : guidance_keys()) p.guidance.*member = n["guidance"][key].as<double>();
   p.guidance.settle_s = n["guidance"]["settle_s"].as<double>();
+  p.guidance.lead_time_s = n["guidance"]["lead_time_s"].as<double>();
   p.catch_criteria.capture_radius_m = n["catch"]["capture_radius_m"].as<double>();
   p.catch_criteria.tube_length_m = n["catch"]["tube_length_m"].as<double>();
   p.end_after_contact_s = n["end_after_contact_s"].as<double>();

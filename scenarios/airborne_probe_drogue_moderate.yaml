@@ -29,7 +29,7 @@ entities:
     params: {tanker: tanker, length_m: 15, links: 10, first_link_m: 2, linear_density_kgpm: 4.1,
              outer_radius_m: 0.0336, drogue_mass_kg: 29.5, drogue_diameter_m: 0.61, drogue_cd: 0.8,
              hose_material: rubber, ring_material: tape, canopy_material: fabric,
-             centre_body_material: tape}
+             centre_body_material: tape, reel_take_up: true, reel_mass_kg: 68, reel_tension_n: 1610}
   # Astern: the probe tip 10 m behind the drogue, 1 m left of and 0.5 m below it.
   - name: receiver
     model: receiver_aircraft

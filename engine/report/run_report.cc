@@ -25,17 +25,31 @@ namespace fs = std::filesystem;
 const std::array<std::array<int, 3>, 6> kColours = {
     {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {255, 127, 14}, {0, 0, 0}}};
 
-// The first recorded part of every entity in truth.csv ("robot/base", "drogue/rings").
+// The part of every entity that travelled farthest in truth.csv ("robot/head", "drogue/drogue");
+// the first recorded part when none moved.
 std::vector<std::string> entity_roots(const CsvTable& truth) {
   std::vector<std::string> roots, entities;
+  std::vector<double> travelled;
   for (const std::string& column : truth.header) {
     const std::size_t dot = column.rfind(".x_m");
     if (dot == std::string::npos || dot + 4 != column.size()) continue;
     const std::string body = column.substr(0, dot);
     const std::string entity = body.substr(0, body.find('/'));
-    if (std::find(entities.begin(), entities.end(), entity) != entities.end()) continue;
-    entities.push_back(entity);
-    roots.push_back(body);
+    const std::vector<double> x = truth.numbers(body + ".x_m"), y = truth.numbers(body + ".y_m"),
+                              z = truth.numbers(body + ".z_m");
+    double path = 0.0;
+    for (std::size_t i = 1; i < x.size(); ++i)
+      path += std::sqrt(std::pow(x[i] - x[i - 1], 2) + std::pow(y[i] - y[i - 1], 2) +
+                        std::pow(z[i] - z[i - 1], 2));
+    const auto known = std::find(entities.begin(), entities.end(), entity);
+    if (known == entities.end()) {
+      entities.push_back(entity);
+      roots.push_back(body);
+      travelled.push_back(path);
+    } else if (path > travelled[known - entities.begin()] + 1e-9) {
+      roots[known - entities.begin()] = body;
+      travelled[known - entities.begin()] = path;
+    }
   }
   return roots;
 }
@@ -79,7 +93,7 @@ void trajectory_figures(const CsvTable& truth, const std::string& fig_dir, HtmlR
   }
   report.heading("Trajectories");
   add_line_figure(report, top, fig_dir, "trajectories_top",
-                  "Top view of each entity's root body (truth.csv)");
+                  "Top view of each entity's most-travelled part (truth.csv)");
   add_line_figure(report, side, fig_dir, "trajectories_side",
                   "Side view along the line between the entities' start points");
 }
@@ -135,6 +149,27 @@ void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlRepor
                         std::to_string(detected) + " of " + std::to_string(valid.size()) +
                         " frames gave an estimate");
   }
+}
+
+// hose.csv of the hose pipelines: where the drogue trails and how hard the hose pulls.
+void hose_figures(const CsvTable& hose, const std::string& fig_dir, HtmlReport& report) {
+  const std::vector<double> t = hose.numbers("t_s");
+  report.heading("Hose and drogue");
+  LinePlot trail{"Drogue offset from the hose exit (tanker frame)",
+                 "time (s)",
+                 "offset (m)",
+                 {{"aft", t, hose.numbers("drogue_aft_m"), kColours[0], false},
+                  {"below", t, hose.numbers("drogue_below_m"), kColours[1], false},
+                  {"right", t, hose.numbers("drogue_right_m"), kColours[2], false}}};
+  trail.legend_bottom = true;
+  add_line_figure(report, trail, fig_dir, "drogue_trail",
+                  "The drogue's coupling relative to the hose exit: aft, below and to the right");
+  LinePlot tension{"Hose tension at the tanker",
+                   "time (s)",
+                   "tension (N)",
+                   {{"exit tension (N)", t, hose.numbers("exit_tension_n"), kColours[0], false}}};
+  add_line_figure(report, tension, fig_dir, "hose_tension",
+                  "Force the hose pulls on the tanker (or on its reel) at the exit");
 }
 
 void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
@@ -199,6 +234,8 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
     trajectory_figures(read_csv_file(run_dir + "/truth.csv"), fig_dir, report);
   if (fs::exists(run_dir + "/estimates.csv"))
     estimate_figures(read_csv_file(run_dir + "/estimates.csv"), fig_dir, report);
+  if (fs::exists(run_dir + "/hose.csv"))
+    hose_figures(read_csv_file(run_dir + "/hose.csv"), fig_dir, report);
   overlay_strip(run_dir, options.strip_frames, report);
   const std::string path = run_dir + "/report.html";
   write_file_atomic(path, report.html());

@@ -186,7 +186,8 @@ TEST_P(TrailAtAirspeed, AgreesWithTheIndependentShootingSolverWithin10cm) {
   EXPECT_NEAR(d.z(), ref.drogue_m.y(), 0.1) << V << " m/s";
 }
 
-INSTANTIATE_TEST_SUITE_P(From100To200, TrailAtAirspeed, ::testing::Values(100.0, 150.0, 200.0));
+INSTANTIATE_TEST_SUITE_P(From100To200, TrailAtAirspeed,
+                         ::testing::Values(100.0, 120.0, 150.0, 175.0, 200.0));
 
 TEST(HoseDrogue, FortyLinksAtFiveHundredHertzStayJoinedAndOnTheSteadyTrail) {
   // Forty ball joints in series need more solver iterations than Bullet's default 10: at 10 the
@@ -255,6 +256,43 @@ TEST(HoseDrogue, VerticalStepResponseMatchesThePublishedSecondOrderFit) {
   EXPECT_GE(r.period_s, 3.8);
   EXPECT_LE(r.period_s, 4.4);
   EXPECT_NEAR(r.damping_ratio, 0.1, 0.05);
+}
+
+// Pushes the drogue forward at 1 m/s for 1.5 s, as a probe does (a stiff velocity loop on the
+// drogue); returns the least exit tension over the last second and the hose the reel took in.
+std::pair<double, double> push_drogue_forward(bool reel) {
+  Hose hose(scenario_text(120, 10, reel ? ", reel_take_up: true" : ""));
+  hose.run(1.0);
+  double least_tension = 1e9;
+  for (int k = 0; k < 750; ++k) {
+    const double vx = hose.world.state(hose.port->drogue_body).v_WB_mps.x();
+    hose.port->external_drogue_force_n = Eigen::Vector3d(std::max(0.0, 5000.0 * (1.0 - vx)), 0, 0);
+    hose.world.step();
+    if (k >= 250) least_tension = std::min(least_tension, hose.port->exit_force_n.norm());
+  }
+  const double taken_up =
+      reel ? hose.world.state(*hose.port->reel_body).p_WB_m.x() - hose.port->hose_exit_T_m.x() : 0;
+  return {least_tension, taken_up};
+}
+
+TEST(HoseDrogue, ReelTakeUpKeepsTheHoseInTensionWhenTheDrogueIsPushed) {
+  const auto [slack_tension, no_reel] = push_drogue_forward(false);
+  const auto [reel_tension, taken_up] = push_drogue_forward(true);
+  std::printf("least tension: %.0f N without reel, %.0f N with reel (%.2f m taken up)\n",
+              slack_tension, reel_tension, taken_up);
+  EXPECT_EQ(no_reel, 0.0);
+  EXPECT_GT(taken_up, 0.5);
+  EXPECT_LT(taken_up, 2.0);
+  EXPECT_GT(reel_tension, 0.8 * 1610.0);
+  EXPECT_LT(slack_tension, 0.7 * reel_tension);  // without take-up the hose goes slack
+}
+
+TEST(HoseDrogue, ReelRestsOnItsStopInTrail) {
+  Hose hose(scenario_text(120, 10, ", reel_take_up: true"));
+  hose.run(10.0);
+  EXPECT_NEAR(hose.world.state(*hose.port->reel_body).p_WB_m.x(), hose.port->hose_exit_T_m.x(),
+              1e-3);
+  EXPECT_NEAR(-hose.drogue_offset().x(), 14.16, 0.02);
 }
 
 double mechanical_energy(const Hose& hose) {
