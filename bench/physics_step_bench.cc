@@ -1,6 +1,8 @@
 // Physics step cost of the shipped scenarios (Google Benchmark). Run through bench/run.
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "engine/scenario_loader.h"
 #include "engine/shipped_scenarios.h"
 #include "engine/spawn.h"
@@ -31,6 +33,30 @@ void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
       static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
 }
 
+// One World::step() of the RflySimAAR hose and drogue behind a tanker with N links (calm air,
+// no receiver): the aerodynamic loads of every link, the drogue drag and N + 1 ball joints. At
+// N = 40 the solver runs the 100 iterations the chain needs (README, hose_drogue).
+void BM_HoseDrogueStep(benchmark::State& state) {
+  vtr::Extensions extensions;
+  vtr::register_builtin_models(extensions);
+  const auto links = state.range(0);
+  const std::string text = "name: hose_bench\nphysics: {dt_s: 0.002, solver_iterations: " +
+                           std::to_string(links > 10 ? 100 : 10) +
+                           "}\nentities:\n  - {name: tanker, model: tanker}\n"
+                           "  - {name: hose, model: hose_drogue, params: {tanker: tanker, links: " +
+                           std::to_string(links) + "}}\n";
+  const vtr::Scenario scenario = vtr::load_scenario_text(text, "<hose bench>", ".", {}, extensions);
+  vtr::World world(scenario.physics);
+  vtr::spawn_entities(scenario, extensions, world);
+  for (auto _ : state) {
+    world.step();
+    benchmark::DoNotOptimize(world.step_index());
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_HoseDrogueStep)->ArgName("links")->Arg(10)->Arg(40);
 BENCHMARK_CAPTURE(BM_PhysicsStep, falling_bodies, "falling_bodies");
 BENCHMARK_CAPTURE(BM_PhysicsStep, mesh_drop, "mesh_drop");
 BENCHMARK_CAPTURE(BM_PhysicsStep, conference_room, "conference_room");

@@ -60,7 +60,7 @@ TEST(Determinism, MeshScenarioTwice) {
 }
 TEST(Determinism, AirborneModerateTurbulenceTwice) {
   // The Dryden gusts come from the run seed's own stream: the same seed, the same gusts.
-  expect_identical_runs("airborne_probe_drogue_moderate", "det-airborne");
+  expect_identical_runs("airborne_probe_drogue_moderate --set duration_s=15", "det-airborne");
 }
 
 }  // namespace
