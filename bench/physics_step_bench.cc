@@ -18,11 +18,9 @@ vtr::Scenario load_shipped(const char* name, const vtr::Extensions& extensions) 
                                  extensions);
 }
 
-// One World::step() (dt_s of physics, all substeps) of a shipped scenario.
-void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
-  vtr::Extensions extensions;
-  vtr::register_builtin_models(extensions);
-  const vtr::Scenario scenario = load_shipped(scenario_name, extensions);
+// Times World::step() (dt_s of physics, all substeps) of the scenario's world.
+void time_world_steps(benchmark::State& state, const vtr::Scenario& scenario,
+                      const vtr::Extensions& extensions) {
   vtr::World world(scenario.physics);
   vtr::spawn_entities(scenario, extensions, world);
   for (auto _ : state) {
@@ -31,6 +29,14 @@ void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
   }
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
+}
+
+// One World::step() of a shipped scenario.
+void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
+  vtr::Extensions extensions;
+  vtr::register_builtin_models(extensions);
+  const vtr::Scenario scenario = load_shipped(scenario_name, extensions);
+  time_world_steps(state, scenario, extensions);
 }
 
 // One World::step() of the RflySimAAR hose and drogue behind a tanker with N links (calm air,
@@ -46,14 +52,7 @@ void BM_HoseDrogueStep(benchmark::State& state) {
                            "  - {name: hose, model: hose_drogue, params: {tanker: tanker, links: " +
                            std::to_string(links) + "}}\n";
   const vtr::Scenario scenario = vtr::load_scenario_text(text, "<hose bench>", ".", {}, extensions);
-  vtr::World world(scenario.physics);
-  vtr::spawn_entities(scenario, extensions, world);
-  for (auto _ : state) {
-    world.step();
-    benchmark::DoNotOptimize(world.step_index());
-  }
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
+  time_world_steps(state, scenario, extensions);
 }
 
 BENCHMARK(BM_HoseDrogueStep)->ArgName("links")->Arg(10)->Arg(40);

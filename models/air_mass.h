@@ -21,7 +21,6 @@ namespace vtr {
 struct AirMass {
   AirProperties air;                                     ///< ISA at the tanker's altitude
   double airspeed_mps = 0.0;                             ///< the tanker's true airspeed, m/s
-  double altitude_m = 0.0;                               ///< the formation's altitude, metres
   Eigen::Matrix3d R_WT = Eigen::Matrix3d::Identity();    ///< flight axes (x along the flight path,
                                                          ///< y left, z up) in W
   Eigen::Vector3d gust_W_mps = Eigen::Vector3d::Zero();  ///< turbulence velocity now, m/s

@@ -128,7 +128,7 @@ DrydenGust::SecondOrder DrydenGust::make_second_order(double sigma, double tau, 
 
 DrydenGust::DrydenGust(const DrydenScales& scales, double airspeed_mps, double step_s,
                        std::uint64_t seed, const std::string& stream_name)
-    : rng_(seed, stream_name), step_s_(step_s) {
+    : rng_(seed, stream_name) {
   assert(airspeed_mps > 0.0 && step_s > 0.0);
   const Eigen::Vector3d tau = scales.length_m / airspeed_mps;
   u_.a = std::exp(-step_s / tau(0));

@@ -43,8 +43,6 @@ class DrydenGust {
   const Eigen::Vector3d& step();
   /// The current gust (u, v, w), m/s.
   const Eigen::Vector3d& gust_mps() const { return gust_; }
-  /// The sample interval, seconds.
-  double step_s() const { return step_s_; }
 
  private:
   // H_u: a first-order (Ornstein-Uhlenbeck) process.
@@ -62,7 +60,6 @@ class DrydenGust {
   static SecondOrder make_second_order(double sigma, double tau, double h, RandomStream& rng);
 
   RandomStream rng_;
-  double step_s_;
   FirstOrder u_;
   SecondOrder v_, w_;
   Eigen::Vector3d gust_ = Eigen::Vector3d::Zero();

@@ -63,7 +63,6 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   auto air = std::make_shared<AirMass>();
   air->air = isa_air(p.altitude_m);
   air->airspeed_mps = p.airspeed_mps;
-  air->altitude_m = p.altitude_m;
   air->R_WT = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const TurbulenceSpec& turbulence = scenario.environment.turbulence;
   if (turbulence.model == "dryden") {
