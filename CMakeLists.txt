@@ -32,6 +32,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
+# Random streams: PCG64 bits (pcg-cpp) and Boost.Random's ziggurat normal, both header-only.
+find_package(Boost 1.74 REQUIRED)
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 
 include(cmake/VtrTargets.cmake)
 

@@ -1,9 +1,46 @@
 find_package(benchmark REQUIRED)
 
-add_executable(physics_step_bench physics_step_bench.cc)
-target_link_libraries(physics_step_bench PRIVATE vtr_engine vtr_models benchmark::benchmark)
-target_include_directories(physics_step_bench PRIVATE ${PROJECT_SOURCE_DIR})
+# The cases every rendering benchmark shares: scenes, views and the camera pose.
+vtr_library(vtr_bench_scene bench_scene.cc)
+target_link_libraries(vtr_bench_scene PUBLIC vtr_engine benchmark::benchmark)
 
-add_executable(flash_lidar_bench flash_lidar_bench.cc)
-target_link_libraries(flash_lidar_bench PRIVATE vtr_sensors benchmark::benchmark)
-target_include_directories(flash_lidar_bench PRIVATE ${PROJECT_SOURCE_DIR})
+function(vtr_bench name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set(VTR_BENCH_PROGRAMS ${VTR_BENCH_PROGRAMS} ${name} PARENT_SCOPE)
+endfunction()
+
+vtr_bench(physics_step_bench vtr_engine vtr_models vtr_sensors vtr_pipelines)
+vtr_bench(flash_lidar_bench vtr_sensors vtr_bench_scene)
+pkg_check_modules(BENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+vtr_bench(osmesa_floor_bench vtr_bench_scene PkgConfig::BENCH_OSMESA)
+
+# The peer: MuJoCo's renderer through its OSMesa path, only where libmujoco-dev is installed
+# (scripts/bootstrap.sh bench, which bench/run calls, installs it).
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  vtr_bench(mujoco_render_bench vtr_bench_scene mujoco::mujoco PkgConfig::BENCH_OSMESA)
+  message(STATUS "MuJoCo ${mujoco_VERSION} found: building bench/mujoco_render_bench")
+else()
+  message(STATUS "MuJoCo not found: bench/mujoco_render_bench is not built")
+endif()
+
+vtr_bench(whole_run_bench nlohmann_json::nlohmann_json)
+target_compile_definitions(whole_run_bench PRIVATE VTR_BINARY="$<TARGET_FILE:vtr>"
+                                                   VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(whole_run_bench vtr)
+
+add_executable(bench_table bench_table.cc)
+target_link_libraries(bench_table PRIVATE nlohmann_json::nlohmann_json)
+
+# CI: every program once, one iteration each, then the table (no timing is asserted anywhere).
+if(VTR_BUILD_TESTS)
+  add_test(NAME bench_smoke COMMAND ${PROJECT_SOURCE_DIR}/bench/run --smoke)
+  set_tests_properties(bench_smoke PROPERTIES
+    ENVIRONMENT "VTR_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    LABELS "bench;render"
+    PASS_REGULAR_EXPRESSION "Targets \\(issue 7\\)"
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|is not built"
+    TIMEOUT 600)
+endif()

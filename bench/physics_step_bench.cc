@@ -8,6 +8,8 @@
 #include "engine/spawn.h"
 #include "engine/world.h"
 #include "models/builtin_models.h"
+#include "pipelines/drogue_ground_test.h"
+#include "sensors/builtin_sensors.h"
 
 namespace {
 
@@ -31,10 +33,12 @@ void time_world_steps(benchmark::State& state, const vtr::Scenario& scenario,
       static_cast<double>(state.iterations()) * scenario.physics.dt_s, benchmark::Counter::kIsRate);
 }
 
-// One World::step() of a shipped scenario.
+// One World::step() of a shipped scenario (its sensors and pipelines are parsed, not run).
 void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
   vtr::Extensions extensions;
   vtr::register_builtin_models(extensions);
+  vtr::register_builtin_sensors(extensions);
+  vtr::register_drogue_ground_test(extensions);
   const vtr::Scenario scenario = load_shipped(scenario_name, extensions);
   time_world_steps(state, scenario, extensions);
 }
@@ -55,7 +59,9 @@ void BM_HoseDrogueStep(benchmark::State& state) {
   time_world_steps(state, scenario, extensions);
 }
 
-BENCHMARK(BM_HoseDrogueStep)->ArgName("links")->Arg(10)->Arg(40);
+BENCHMARK(BM_HoseDrogueStep)->Name("physics_step/hose_drogue")->ArgName("links")->Arg(10)->Arg(40);
+// The 30 deg ground test's world (room, robot, drogue), without its pipeline and sensor.
+BENCHMARK_CAPTURE(BM_PhysicsStep, ground_test_fov30, "ground_test_fov30");
 BENCHMARK_CAPTURE(BM_PhysicsStep, falling_bodies, "falling_bodies");
 BENCHMARK_CAPTURE(BM_PhysicsStep, mesh_drop, "mesh_drop");
 BENCHMARK_CAPTURE(BM_PhysicsStep, conference_room, "conference_room");

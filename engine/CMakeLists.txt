@@ -39,6 +39,7 @@ vtr_library(vtr_engine
   yaml_json.cc
   ${embedded})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
+target_include_directories(vtr_engine SYSTEM PUBLIC ${PCG_INCLUDE_DIR})
 add_subdirectory(render)
 add_subdirectory(plot)
 add_subdirectory(sweep)
@@ -46,4 +47,5 @@ add_subdirectory(report)
 add_subdirectory(dataset)
 target_link_libraries(vtr_engine
   PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
+         Boost::headers
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

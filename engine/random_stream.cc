@@ -1,6 +1,6 @@
 #include "engine/random_stream.h"
 
-#include <cmath>
+#include <boost/random/normal_distribution.hpp>
 
 namespace vtr {
 
@@ -32,18 +32,9 @@ double RandomStream::uniform(double lo, double hi) {
 }
 
 double RandomStream::normal() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_normal_;
-  }
-  double u1 = uniform();
-  while (u1 <= 0.0) u1 = uniform();
-  const double u2 = uniform();
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  const double angle = 6.283185307179586 * u2;
-  spare_normal_ = radius * std::sin(angle);
-  has_spare_ = true;
-  return radius * std::cos(angle);
+  // Stateless between calls (the ziggurat keeps no spare), so a stream's values depend only on
+  // how many bits were drawn before.
+  return boost::random::normal_distribution<double>()(engine_);
 }
 
 double RandomStream::normal(double mean, double sigma) {

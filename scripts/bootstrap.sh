@@ -4,6 +4,7 @@
 #                                            prints the run directory
 #   bootstrap.sh test                      -> runs the whole test suite through ctest
 #   bootstrap.sh build                     -> only installs and builds
+#   bootstrap.sh bench                     -> installs (with the MuJoCo peer) and builds; bench/run
 # Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,10 +14,13 @@ packages=(
   cmake ninja-build g++ pkg-config
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtinygltf-dev libstb-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
-  libgtest-dev libbenchmark-dev clang-format
+  libboost-dev libpcg-cpp-dev libgtest-dev libbenchmark-dev clang-format
 )
-# The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test).
-if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation); fi
+# The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test)
+# and smoke-runs every benchmark, the MuJoCo peer included (bench/CMakeLists.txt).
+if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation libmujoco-dev); fi
+# bench/run: the MuJoCo renderer is the peer that the rendering benchmarks compare against.
+if [ "${1:-build}" = bench ]; then packages+=(libmujoco-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -47,7 +51,7 @@ fi
 mode=${1:-build}
 shift || true
 case "$mode" in
-  build) ;;
+  build | bench) ;;
   run)
     # The main job: the default scenario, then its report (RUN/report.html); prints RUN.
     set +e
@@ -61,5 +65,5 @@ case "$mode" in
     exit "$code"
     ;;
   test) cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
-  *) echo "usage: $0 {build|run|test} [args...]" >&2; exit 2 ;;
+  *) echo "usage: $0 {build|bench|run|test} [args...]" >&2; exit 2 ;;
 esac

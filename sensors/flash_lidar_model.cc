@@ -11,6 +11,28 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// K E g ND: the counts at 1 m from a perfect Lambertian target at normal incidence.
+double transmitted_counts_m2(const LidarLaserParams& laser) {
+  return laser.radiometric_constant_counts_m2 * laser.pulse_energy * laser.gain *
+         laser.nd_transmission;
+}
+
+// lidar_return_amplitude with the transmitted counts already formed (once per frame).
+double amplitude_at(double transmitted, const LidarLaserParams& laser,
+                    const LidarMaterial& material, double cos_incidence, double range_m,
+                    double extinction_per_m) {
+  const double path = extinction_per_m > 0.0 ? std::exp(-2.0 * extinction_per_m * range_m) : 1.0;
+  return transmitted * material.reflectivity *
+         lidar_angular_factor(laser, material, cos_incidence) * path / (range_m * range_m);
+}
+
+// Round to nearest (ties to even) by the 2^52 + 2^51 shift: exact for |x| < 2^51, and a few
+// additions instead of a libm call (x86-64's baseline has no roundsd).
+double round_to_nearest(double x) {
+  constexpr double kShift = 0x1.8p52;
+  return (x + kShift) - kShift;  // not folded: vtr never builds with -ffast-math
+}
+
 }  // namespace
 
 FlashLidarGeometry make_flash_lidar_geometry(const FlashLidarParams& p) {
@@ -74,11 +96,8 @@ double lidar_angular_factor(const LidarLaserParams& laser, const LidarMaterial& 
 
 double lidar_return_amplitude(const LidarLaserParams& laser, const LidarMaterial& material,
                               double cos_incidence, double range_m, double extinction_per_m) {
-  const double transmitted = laser.radiometric_constant_counts_m2 * laser.pulse_energy *
-                             laser.gain * laser.nd_transmission;
-  return transmitted * material.reflectivity *
-         lidar_angular_factor(laser, material, cos_incidence) *
-         std::exp(-2.0 * extinction_per_m * range_m) / (range_m * range_m);
+  return amplitude_at(transmitted_counts_m2(laser), laser, material, cos_incidence, range_m,
+                      extinction_per_m);
 }
 
 double lidar_range_walk_m(double rise_time_s, double threshold_counts, double amplitude_counts) {
@@ -120,6 +139,7 @@ void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry
                        double extinction_per_m, std::vector<float>& amplitude, FlashLidarFrame& f) {
   const std::size_t n = f.size();
   amplitude.resize(n);
+  const double transmitted = transmitted_counts_m2(p.laser);
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t j = g.render_pixel[i];
     const bool hit = j >= 0 && rendered.object_id[static_cast<std::size_t>(j)] != 0;
@@ -134,8 +154,8 @@ void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry
     f.ideal_range_m[i] = static_cast<float>(range);
     f.object_id[i] = rendered.object_id[jj];
     const LidarMaterial& material = materials[rendered.material_index[jj]];
-    amplitude[i] = static_cast<float>(lidar_return_amplitude(
-        p.laser, material, rendered.cos_incidence[jj], range, extinction_per_m));
+    amplitude[i] = static_cast<float>(amplitude_at(
+        transmitted, p.laser, material, rendered.cos_incidence[jj], range, extinction_per_m));
   }
 }
 
@@ -176,10 +196,12 @@ void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidar
         range += lidar_range_walk_m(z.rise_time_s, threshold, a);
       const double sigma = z.range_sigma_m + z.range_sigma_per_m * ideal;
       if (sigma > 0.0) range += sigma * rng.normal();
-      if (z.quantization_m > 0.0) range = std::round(range / z.quantization_m) * z.quantization_m;
+      if (z.quantization_m > 0.0)
+        range = round_to_nearest(range / z.quantization_m) * z.quantization_m;
     }
     f.range_m[i] = static_cast<float>(range);
-    f.intensity_counts[i] = static_cast<std::uint16_t>(std::lround(std::min(a, saturation)));
+    // a >= threshold > 0 here, so adding one half and truncating rounds to nearest.
+    f.intensity_counts[i] = static_cast<std::uint16_t>(std::min(a, saturation) + 0.5);
     f.flags[i] = saturated ? (kLidarValid | kLidarSaturated) : kLidarValid;
   }
 }

@@ -60,6 +60,7 @@ endif()
 
 # Rendering tests: OSMesa runs on the CPU, so they stay in the default run.
 vtr_test(gl_range_renderer_test engine/render/gl_range_renderer_test.cc LIBS vtr_engine LABELS render)
+vtr_test(mesh_closure_test engine/render/mesh_closure_test.cc LIBS vtr_engine LABELS unit)
 vtr_test(flash_lidar_model_test sensors/flash_lidar_model_test.cc LIBS vtr_sensors)
 vtr_test(lidar_frame_io_test sensors/lidar_frame_io_test.cc LIBS vtr_sensors)
 vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_test_support LABELS render)

@@ -1,7 +1,9 @@
 # The only place GL (through OSMesa) is used. GLM is not needed: transforms are Eigen.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 vtr_library(vtr_render
+  gl_program.cc
   gl_range_renderer.cc
+  mesh_closure.cc
   osmesa_context.cc
   range_renderer.cc
   raycast_range_renderer.cc)

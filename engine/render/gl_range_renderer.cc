@@ -6,9 +6,12 @@
 #include <GL/osmesa.h>
 
 #include <array>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
+#include "engine/render/gl_program.h"
+#include "engine/render/mesh_closure.h"
 #include "engine/render/osmesa_context.h"
 
 namespace vtr {
@@ -40,20 +43,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("shader compile failed: ") + log);
-  }
-  return shader;
-}
-
 using Matrix4f = Eigen::Matrix<float, 4, 4, Eigen::ColMajor>;
 
 // Optical frame -> clip space: x_ndc = 2u/W - 1, y_ndc = 2v/H - 1 (so GL row 0 is image row 0),
@@ -76,17 +65,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     // Not exported by libOSMesa under its name: fetch the GL 4.5 entry point.
     clip_control_ = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
     if (clip_control_ == nullptr) throw std::runtime_error("OSMesa lacks glClipControl (GL 4.5)");
-    program_ = glCreateProgram();
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    glAttachShader(program_, vs);
-    glAttachShader(program_, fs);
-    glLinkProgram(program_);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (!ok) throw std::runtime_error("shader link failed");
+    program_ = link_gl_program(kVertexShader, kFragmentShader);
     u_model_view_ = glGetUniformLocation(program_, "u_model_view");
     u_projection_ = glGetUniformLocation(program_, "u_projection");
     u_ids_ = glGetUniformLocation(program_, "u_ids");
@@ -111,6 +90,9 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     make_osmesa_context_current();
     Mesh m;
     m.bounds = bounding_sphere(mesh);
+    // A closed mesh never shows its back faces from outside: skip them (half the triangles).
+    const MeshClosure closure = mesh_closure(mesh);
+    if (closure.closed) m.cull_face = closure.signed_volume_m3 > 0 ? GL_BACK : GL_FRONT;
     m.index_count = static_cast<GLsizei>(mesh.triangles.size() * 3);
     glGenVertexArrays(1, &m.vao);
     glBindVertexArray(m.vao);
@@ -157,6 +139,8 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
 
   void render(std::size_t camera_index, const Eigen::Isometry3d& X_WC,
               IdealRangeImage& out) override {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
     make_osmesa_context_current();
     Camera& camera = cameras_[camera_index];
     const PinholeCamera& model = camera.model;
@@ -165,7 +149,9 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     clip_control_(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
-    glDisable(GL_CULL_FACE);
+    // The projection keeps the optical frame's y-down rows, which mirrors window space: a face
+    // wound counter-clockwise seen from the camera is clockwise on screen.
+    glFrontFace(GL_CW);
     glClearColor(0.f, 0.f, 0.f, 0.f);
     glClearDepth(0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -182,6 +168,14 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
         continue;
       }
       ++stats_.objects_drawn;
+      // From inside its bounding sphere the camera may be inside the solid: draw both sides.
+      const bool outside = (X_CO * mesh.bounds.centre).norm() > mesh.bounds.radius_m;
+      if (mesh.cull_face != GL_NONE && outside) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(mesh.cull_face);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
       const Matrix4f model_view = X_CO.matrix().cast<float>();
       glUniformMatrix4fv(u_model_view_, 1, GL_FALSE, model_view.data());
       glUniform2f(u_ids_, static_cast<float>(object.object_id),
@@ -190,8 +184,11 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
       glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
+    glFinish();  // the readback waits for the rasteriser anyway: this only splits the timing
+    const Clock::time_point drawn = Clock::now();
     glReadPixels(0, 0, model.width, model.height, GL_RGBA, GL_FLOAT, camera.readback.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const Clock::time_point read = Clock::now();
     out.resize(model.width, model.height);
     const std::size_t n = out.range_m.size();
     const float* px = camera.readback.data();
@@ -201,6 +198,9 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
       out.material_index[i] = static_cast<std::uint16_t>(px[2]);
       out.object_id[i] = static_cast<std::uint32_t>(px[3]);
     }
+    stats_.draw_s = std::chrono::duration<double>(drawn - start).count();
+    stats_.readback_s = std::chrono::duration<double>(read - drawn).count();
+    stats_.unpack_s = std::chrono::duration<double>(Clock::now() - read).count();
   }
 
  private:
@@ -208,6 +208,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     GLuint vao = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
     BoundingSphere bounds;
+    GLenum cull_face = GL_NONE;  ///< GL_BACK or GL_FRONT for a closed mesh, else GL_NONE
   };
   struct Camera {
     PinholeCamera model;

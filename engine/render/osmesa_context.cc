@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -11,6 +12,12 @@ namespace {
 class OsmesaContext {
  public:
   OsmesaContext() {
+    // llvmpipe reads LP_NUM_THREADS when the first context is made. Unless the user chose, it
+    // rasterises on this thread: on 2 cores the hand-off to rasteriser threads costs ~0.35 ms a
+    // frame, so 128x128 LiDAR frames of up to 50k triangles are 1.6-2x faster without them and
+    // sweeps run one process per CPU (bench/RESULTS.md). Hundreds of thousands of triangles in
+    // view gain from threads: set LP_NUM_THREADS=N for those.
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,

@@ -44,6 +44,9 @@ struct IdealRangeImage {
 struct RenderStats {
   std::size_t objects_drawn = 0;   ///< objects inside the frustum
   std::size_t objects_culled = 0;  ///< objects skipped by frustum culling
+  double draw_s = 0;               ///< wall time to issue and finish the draws, seconds
+  double readback_s = 0;           ///< wall time of the pixel readback, seconds
+  double unpack_s = 0;             ///< wall time to unpack into the IdealRangeImage, seconds
 };
 
 /// A scene of meshes placed as objects, seen by any number of cameras.

@@ -102,7 +102,7 @@ SweepTally execute_sweep(const SweepPlan& plan, const SweepOptions& options) {
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid == 0 || (pid < 0 && errno == EINTR)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;
     }
     if (pid < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));

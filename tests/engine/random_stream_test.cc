@@ -26,13 +26,45 @@ TEST(RandomStream, DifferentNamesOrSeedsDiffer) {
   EXPECT_NE(derive_stream_seed(1, "a"), derive_stream_seed(1, "b"));
 }
 
+// The PCG64 (XSL-RR 128/64) step, recomputed from its published definition.
+__extension__ typedef unsigned __int128 Pcg128;
+constexpr Pcg128 pcg128(std::uint64_t hi, std::uint64_t lo) {
+  return (Pcg128(hi) << 64) | lo;
+}
+const Pcg128 kPcgMultiplier = pcg128(2549297995355413924ull, 4865540595714422341ull);
+const Pcg128 kPcgIncrement = pcg128(6364136223846793005ull, 1442695040888963407ull);
+
 TEST(RandomStream, KnownFirstValuesPinTheAlgorithm) {
-  // mt19937_64's 10000th output for the default seed is fixed by the C++ standard; our seed
-  // derivation is pinned by recomputing it from its definition.
-  std::mt19937_64 reference(5489u);
-  reference.discard(9999);
-  EXPECT_EQ(reference(), 9981545732273789042ull);
+  // Stream bits: state = (seed + inc) * mult + inc, then per draw state = state * mult + inc and
+  // output rotr64(lo ^ hi, top 6 bits of the state).
+  const std::uint64_t seed = derive_stream_seed(7, "pin");
+  Pcg128 state = (Pcg128(seed) + kPcgIncrement) * kPcgMultiplier + kPcgIncrement;
+  RandomStream stream(7, "pin");
+  for (int i = 0; i < 3; ++i) {
+    state = state * kPcgMultiplier + kPcgIncrement;
+    const auto folded = static_cast<std::uint64_t>(state ^ (state >> 64));
+    const auto rotation = static_cast<unsigned>(state >> 122);
+    const std::uint64_t expected =
+        rotation == 0 ? folded : (folded >> rotation) | (folded << (64 - rotation));
+    EXPECT_EQ(stream.next_u64(), expected) << "draw " << i;
+  }
   EXPECT_EQ(mix64(0), 0xe220a8397b1dcdafull);  // SplitMix64 of 0, published test value
+}
+
+TEST(RandomStream, NormalTailsMatchTheGaussian) {
+  // The ziggurat's tail and wedge paths: P(|z| > k) against erfc(k / sqrt 2).
+  RandomStream r(11, "tails");
+  const int n = 2000000;
+  int beyond[4] = {0, 0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const double z = std::abs(r.normal());
+    for (int k = 0; k < 4; ++k) beyond[k] += z > k + 1;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double p = std::erfc((k + 1) / std::sqrt(2.0));
+    const double sigma = std::sqrt(p * (1 - p) / n);
+    EXPECT_NEAR(beyond[k] / static_cast<double>(n), p, 5 * sigma + 1e-6) << "|z| > " << k + 1;
+  }
 }
 
 TEST(RandomStream, UniformAndNormalMoments) {

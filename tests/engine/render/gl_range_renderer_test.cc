@@ -151,5 +151,44 @@ TEST(GlRangeRenderer, CullsObjectsOutsideTheFrustum) {
   EXPECT_NEAR(image.range_m[16 * 32 + 16], 9.5, 0.01);  // front face of the box
 }
 
+TEST(GlRangeRenderer, BackFaceCullingKeepsClosedMeshesAndTheirInsides) {
+  // Closed meshes skip their back faces; both windings and a camera inside a box must still see
+  // the first surface along every ray, as the brute-force ray caster does.
+  auto gl = make_gl_range_renderer();
+  auto cpu = make_raycast_range_renderer();
+  TriangleMesh inverted = make_sphere_mesh(0.6, 24);
+  for (auto& t : inverted.triangles) std::swap(t[1], t[2]);
+  const PinholeCamera camera = pinhole_from_fov(48, 48, 60 * kDeg);
+  for (RangeRenderer* r : {gl.get(), cpu.get()}) {
+    const std::size_t room = r->add_object(r->add_mesh(make_box_mesh({30, 30, 30})), 1, 0);
+    r->set_object_pose(room, at(0, 0, 0));  // the camera is inside this box
+    const std::size_t ball = r->add_object(r->add_mesh(make_sphere_mesh(0.8, 24)), 2, 0);
+    r->set_object_pose(ball, at(6, 1.0, 0));
+    const std::size_t flipped = r->add_object(r->add_mesh(inverted), 3, 0);
+    r->set_object_pose(flipped, at(6, -1.5, 0.5));
+    r->add_camera(camera);
+  }
+  IdealRangeImage a, b;
+  gl->render(0, camera_looking_along_x(), a);
+  cpu->render(0, camera_looking_along_x(), b);
+  int seen[4] = {0, 0, 0, 0}, disagree = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.range_m.size(); ++i) {
+    if (a.object_id[i] != b.object_id[i]) {
+      ++disagree;
+      continue;
+    }
+    ++seen[a.object_id[i]];
+    if (a.object_id[i] != 0)
+      worst = std::max(worst, static_cast<double>(std::abs(a.range_m[i] - b.range_m[i])));
+  }
+  EXPECT_EQ(seen[0], 0);     // the walls are everywhere behind the balls
+  EXPECT_GT(seen[1], 1500);  // walls seen from inside
+  EXPECT_GT(seen[2], 30);    // outward-wound ball
+  EXPECT_GT(seen[3], 30);    // inward-wound ball
+  EXPECT_LE(disagree, 4);
+  EXPECT_LT(worst, 0.002);
+}
+
 }  // namespace
 }  // namespace vtr

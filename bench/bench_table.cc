@@ -1,0 +1,318 @@
+// bench_table: the one table of bench/run. Reads Google Benchmark JSON files (medians of the
+// repetitions where there are several), lines vtr up against the MuJoCo peer and the bare OSMesa
+// floor case by case, breaks a LiDAR frame into its stages and checks the performance targets.
+//   bench_table [--markdown] RESULTS.json...
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using nlohmann::json;
+
+// One benchmark's median: wall time per iteration and its counters.
+struct Result {
+  double time_us = 0;
+  std::map<std::string, double> counters;
+  std::string lp_threads;  ///< LP_NUM_THREADS of the run that gave this (the best) median
+};
+
+struct Results {
+  std::map<std::string, Result> by_name;
+  std::vector<std::string> order;  // first appearance
+  json context;
+};
+
+double to_us(double value, const std::string& unit) {
+  if (unit == "ns") return value / 1e3;
+  if (unit == "ms") return value * 1e3;
+  if (unit == "s") return value * 1e6;
+  return value;
+}
+
+// "x/real_time", "x/manual_time", "x/iterations:1" -> "x".
+std::string base_name(std::string name) {
+  for (const char* suffix : {"/real_time", "/manual_time", "/iterations:1"}) {
+    const std::string s = suffix;
+    const auto at = name.find(s);
+    if (at != std::string::npos) name.erase(at, s.size());
+  }
+  return name;
+}
+
+void read_results(const std::string& path, Results& results) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  const json doc = json::parse(in);
+  if (results.context.is_null()) results.context = doc.at("context");
+  for (const auto& [key, value] : doc.at("context").items()) results.context[key] = value;
+  const std::string lp_threads = doc.at("context").value("LP_NUM_THREADS", std::string("?"));
+  std::map<std::string, Result> in_file;
+  static const std::set<std::string> kStandard = {"family_index", "per_family_instance_index",
+                                                  "repetitions",  "repetition_index",
+                                                  "threads",      "iterations",
+                                                  "real_time",    "cpu_time"};
+  for (const json& b : doc.at("benchmarks")) {
+    const bool median = b.value("aggregate_name", "") == "median";
+    const bool iteration = b.value("run_type", "") == "iteration";
+    if (!median && !iteration) continue;
+    if (b.contains("error_occurred") && b["error_occurred"].get<bool>()) continue;
+    const std::string name = base_name(b.at("run_name").get<std::string>());
+    if (iteration && in_file.count(name)) continue;  // a median, or an earlier repetition
+    Result r;
+    r.lp_threads = lp_threads;
+    r.time_us = to_us(b.at("real_time").get<double>(), b.value("time_unit", "ns"));
+    for (const auto& [key, value] : b.items()) {
+      if (value.is_number() && !kStandard.count(key)) r.counters[key] = value.get<double>();
+    }
+    if (!in_file.count(name)) results.order.push_back(name);
+    in_file[name] = r;
+  }
+  // The same benchmark under another LP_NUM_THREADS (bench/run runs the renderers under 0 and
+  // under the core count): every renderer is shown at its best setting.
+  for (auto& [name, r] : in_file) {
+    const auto it = results.by_name.find(name);
+    if (it == results.by_name.end() || r.time_us < it->second.time_us) results.by_name[name] = r;
+  }
+  std::vector<std::string> unique;
+  for (const std::string& name : results.order) {
+    if (std::find(unique.begin(), unique.end(), name) == unique.end()) unique.push_back(name);
+  }
+  results.order = unique;
+}
+
+const Result* find(const Results& results, const std::string& name) {
+  const auto it = results.by_name.find(name);
+  return it == results.by_name.end() ? nullptr : &it->second;
+}
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+std::string or_dash(const Result* r, double (*f)(const Result&), int digits) {
+  return r ? fixed(f(*r), digits) : "-";
+}
+
+double fps(const Result& r) {
+  return 1e6 / r.time_us;
+}
+
+// A table printed as aligned text or as Markdown.
+class Table {
+ public:
+  Table(std::vector<std::string> header, bool markdown) : markdown_(markdown) {
+    rows_.push_back(std::move(header));
+  }
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  void print(std::ostream& out) const {
+    std::vector<std::size_t> width(rows_[0].size(), 0);
+    for (const auto& row : rows_)
+      for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      for (std::size_t c = 0; c < rows_[r].size(); ++c) {
+        const std::string& cell = rows_[r][c];
+        if (markdown_)
+          out << "| " << cell << ' ';
+        else
+          out << (c ? "  " : "") << cell << std::string(width[c] - cell.size(), ' ');
+      }
+      out << (markdown_ ? "|\n" : "\n");
+      if (r == 0) {
+        for (std::size_t c = 0; c < width.size(); ++c)
+          out << (markdown_ ? "|---" : std::string(c ? 2 : 0, ' ') + std::string(width[c], '-'));
+        out << (markdown_ ? "|\n" : "\n");
+      }
+    }
+    out << '\n';
+  }
+
+ private:
+  bool markdown_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// Splits "vtr_lidar_frame/VIEW/SCENE" into VIEW and SCENE.
+std::optional<std::pair<std::string, std::string>> view_and_scene(const std::string& name,
+                                                                  const std::string& prefix) {
+  if (name.rfind(prefix + "/", 0) != 0) return std::nullopt;
+  const std::string rest = name.substr(prefix.size() + 1);
+  const auto slash = rest.rfind('/');
+  if (slash == std::string::npos) return std::nullopt;
+  return std::make_pair(rest.substr(0, slash), rest.substr(slash + 1));
+}
+
+struct Target {
+  std::string what, measured, goal;
+  bool met;
+};
+
+void print_report(const Results& results, bool markdown, std::ostream& out) {
+  const auto heading = [&](const std::string& title) {
+    out << (markdown ? "## " : "== ") << title << "\n\n";
+  };
+  heading("Sensor frames: vtr against MuJoCo and the bare OSMesa floor (medians)");
+  Table frames({"view", "scene", "triangles", "vtr us", "vtr fps", "MuJoCo fps", "floor fps",
+                "vtr/MuJoCo fps", "vtr/floor time", "objects drawn", "LP threads v/M/f"},
+               markdown);
+  std::vector<Target> targets;
+  for (const std::string& name : results.order) {
+    std::optional<std::pair<std::string, std::string>> vs = view_and_scene(name, "vtr_lidar_frame");
+    if (!vs) vs = view_and_scene(name, "vtr_range_pass");
+    if (!vs) continue;
+    const auto& [view, scene] = *vs;
+    const Result& vtr = results.by_name.at(name);
+    const Result* mujoco = find(results, "mujoco_depth_colour/" + view + "/" + scene);
+    const Result* floor = find(results, "floor_depth/" + view + "/" + scene);
+    const auto counter = [&](const char* key) {
+      const auto it = vtr.counters.find(key);
+      return it == vtr.counters.end() ? 0.0 : it->second;
+    };
+    const double drawn = counter("objects_drawn");
+    const double total = drawn + counter("objects_culled");
+    frames.add({view, scene, fixed(counter("triangles"), 0), fixed(vtr.time_us, 0),
+                fixed(fps(vtr), 0), or_dash(mujoco, fps, 0), or_dash(floor, fps, 0),
+                mujoco ? fixed(mujoco->time_us / vtr.time_us, 2) : "-",
+                floor ? fixed(vtr.time_us / floor->time_us, 2) : "-",
+                fixed(drawn, 0) + "/" + fixed(total, 0),
+                vtr.lp_threads + "/" + (mujoco ? mujoco->lp_threads : "-") + "/" +
+                    (floor ? floor->lp_threads : "-")});
+    const bool full_frame = view == "lidar_128x128_30deg" || view == "lidar_128x128_9deg";
+    if (full_frame && mujoco) {
+      const double ratio = mujoco->time_us / vtr.time_us;
+      targets.push_back({"128x128 LiDAR frame vs MuJoCo, " + view + " " + scene,
+                         fixed(ratio, 2) + "x", ">= 3x", ratio >= 3.0});
+    }
+    if (view == "lidar_128x128_30deg" && floor) {
+      const double ratio = vtr.time_us / floor->time_us;
+      targets.push_back({"128x128 LiDAR frame vs floor (all visible), " + scene,
+                         fixed(ratio, 2) + "x the floor's time", "<= 1.3x", ratio <= 1.3});
+    }
+    if (view == "lidar_128x128_9deg" && floor) {
+      const double ratio = vtr.time_us / floor->time_us;
+      targets.push_back({"culling: 9 deg frame (drogue only) vs floor's full draw, " + scene,
+                         fixed(ratio, 2) + "x the floor's time", "< 1x", ratio < 1.0});
+    }
+  }
+  frames.print(out);
+
+  heading("Where one LiDAR frame's time goes (us per frame)");
+  Table stages({"view", "scene", "draw", "readback", "unpack", "ideal", "noise", "other", "frame"},
+               markdown);
+  for (const std::string& name : results.order) {
+    const auto vs = view_and_scene(name, "vtr_lidar_frame");
+    if (!vs) continue;
+    const Result& r = results.by_name.at(name);
+    std::vector<std::string> row = {vs->first, vs->second};
+    for (const char* key :
+         {"draw_us", "readback_us", "unpack_us", "ideal_us", "noise_us", "other_us"}) {
+      const auto it = r.counters.find(key);
+      row.push_back(it == r.counters.end() ? "-" : fixed(it->second, 0));
+    }
+    row.push_back(fixed(r.time_us, 0));
+    stages.add(row);
+  }
+  stages.print(out);
+
+  heading("Noise stage, physics steps, whole runs, sweeps, memory (medians)");
+  Table other({"benchmark", "time", "counters"}, markdown);
+  for (const std::string& name : results.order) {
+    if (view_and_scene(name, "vtr_lidar_frame") || view_and_scene(name, "vtr_range_pass") ||
+        view_and_scene(name, "mujoco_depth_colour") || view_and_scene(name, "floor_depth")) {
+      continue;
+    }
+    const Result& r = results.by_name.at(name);
+    std::string counters;
+    for (const auto& [key, value] : r.counters) {
+      counters += (counters.empty() ? "" : ", ") + key + " " +
+                  fixed(value, std::abs(value) >= 100 ? 0 : (std::abs(value) >= 1 ? 2 : 4));
+    }
+    const std::string time =
+        r.time_us >= 1e4 ? fixed(r.time_us / 1e3, 1) + " ms" : fixed(r.time_us, 1) + " us";
+    other.add({name, time, counters});
+  }
+  other.print(out);
+
+  if (const Result* run = find(results, "vtr_run/ground_test_fov30/one_core")) {
+    const double rtf = run->counters.count("rtf") ? run->counters.at("rtf") : 0;
+    targets.push_back({"30 deg ground test on one core (whole process)",
+                       fixed(rtf, 1) + "x real time", ">= 50", rtf >= 50});
+  }
+  const Result* one = find(results, "vtr_sweep/8_runs/jobs:1");
+  const Result* two = find(results, "vtr_sweep/8_runs/jobs:2");
+  if (one && two) {
+    const double ratio = one->time_us / two->time_us;
+    targets.push_back(
+        {"sweep throughput, --jobs 2 vs --jobs 1", fixed(ratio, 2) + "x", ">= 1.8x", ratio >= 1.8});
+  }
+  const Result* small = find(results, "vtr_run/flash_lidar_demo/memory/frames:1000");
+  const Result* large = find(results, "vtr_run/flash_lidar_demo/memory/frames:10000");
+  if (small && large && small->counters.count("peak_rss_mib") &&
+      large->counters.count("peak_rss_mib")) {
+    const double a = small->counters.at("peak_rss_mib"), b = large->counters.at("peak_rss_mib");
+    targets.push_back({"peak RSS, 10k vs 1k frames", fixed(a, 1) + " -> " + fixed(b, 1) + " MiB",
+                       "<= 2 MiB growth", b - a <= 2.0});
+  }
+  heading("Targets (issue 7)");
+  Table goals({"target", "measured", "goal", "status"}, markdown);
+  for (const Target& t : targets) goals.add({t.what, t.measured, t.goal, t.met ? "met" : "MISSED"});
+  goals.print(out);
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool markdown = false;
+  Results results;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--markdown")
+        markdown = true;
+      else
+        read_results(arg, results);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bench_table: " << e.what() << '\n';
+    return 2;
+  }
+  if (results.order.empty()) {
+    std::cerr << "usage: bench_table [--markdown] RESULTS.json...\n";
+    return 2;
+  }
+  const json& c = results.context;
+  std::ostringstream machine;
+  machine << "CPU " << cpu_model() << ", " << c.value("num_cpus", 0) << " cores usable, "
+          << c.value("mhz_per_cpu", 0) << " MHz; " << c.value("gl_renderer", std::string("?"))
+          << "; LP_NUM_THREADS " << c.value("LP_NUM_THREADS", std::string("(unset)")) << "; "
+          << c.value("date", std::string(""));
+  if (markdown) {
+    std::cout << "# vtr benchmarks\n\nGenerated by `bench/run --markdown`; do not edit by hand "
+                 "(the analysis below is part of the generator, bench/bench_table.cc).\n\n"
+              << "**Machine:** " << machine.str() << "\n\n";
+  } else {
+    std::cout << "Machine: " << machine.str() << "\n\n";
+  }
+  print_report(results, markdown, std::cout);
+  return 0;
+}
