@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -52,7 +54,12 @@ std::string base_name(std::string name) {
 void read_results(const std::string& path, Results& results) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
-  const json doc = json::parse(in);
+  // Google Benchmark writes NaN and inf bare (a _cv aggregate of a counter that is always 0),
+  // which JSON does not allow: read them as null.
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const std::regex kNonFinite(R"(:\s*-?(nan|NaN|inf|Inf)\b)");
+  text = std::regex_replace(text, kNonFinite, ": null");
+  const json doc = json::parse(text);
   if (results.context.is_null()) results.context = doc.at("context");
   for (const auto& [key, value] : doc.at("context").items()) results.context[key] = value;
   const std::string lp_threads = doc.at("context").value("LP_NUM_THREADS", std::string("?"));
@@ -249,8 +256,8 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
     targets.push_back({"30 deg ground test on one core (whole process)",
                        fixed(rtf, 1) + "x real time", ">= 50", rtf >= 50});
   }
-  const Result* one = find(results, "vtr_sweep/8_runs/jobs:1");
-  const Result* two = find(results, "vtr_sweep/8_runs/jobs:2");
+  const Result* one = find(results, "vtr_sweep/12_runs/jobs:1");
+  const Result* two = find(results, "vtr_sweep/12_runs/jobs:2");
   if (one && two) {
     const double ratio = one->time_us / two->time_us;
     targets.push_back(
@@ -268,6 +275,57 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
   Table goals({"target", "measured", "goal", "status"}, markdown);
   for (const Target& t : targets) goals.add({t.what, t.measured, t.goal, t.met ? "met" : "MISSED"});
   goals.print(out);
+}
+
+// The Markdown report's reading of the figures: where one LiDAR frame's time goes, what was
+// fixed, and why the misses stand. Numbers come from the results; the reasoning is from the
+// profiles recorded in README ("Performance").
+void print_analysis(const Results& results, std::ostream& out) {
+  const Result* frame = find(results, "vtr_lidar_frame/lidar_128x128_30deg/10k");
+  const Result* narrow = find(results, "vtr_lidar_frame/lidar_128x128_9deg/10k");
+  const Result* floor = find(results, "floor_depth/lidar_128x128_30deg/10k");
+  const Result* mujoco = find(results, "mujoco_depth_colour/lidar_128x128_30deg/10k");
+  if (!frame) return;
+  const auto part = [&](const char* key) {
+    const auto it = frame->counters.find(key);
+    return it == frame->counters.end() ? 0.0 : it->second;
+  };
+  const auto share = [&](const char* key) {
+    return fixed(100 * part(key) / frame->time_us, 0) + " %";
+  };
+  out << "## Where the time goes\n\n"
+      << "One 128x128, 30 deg LiDAR frame of the 10k scene takes " << fixed(frame->time_us, 0)
+      << " us: the GL draw " << fixed(part("draw_us"), 0) << " us (" << share("draw_us")
+      << ": vertex processing, triangle set-up and rasterisation inside llvmpipe), the readback "
+      << fixed(part("readback_us"), 0) << " us (" << share("readback_us") << "), unpacking into "
+      << "the range image " << fixed(part("unpack_us"), 0) << " us (" << share("unpack_us")
+      << "), the ideal stage (radiometry) " << fixed(part("ideal_us"), 0) << " us ("
+      << share("ideal_us") << "), the detection/noise stage " << fixed(part("noise_us"), 0)
+      << " us (" << share("noise_us") << ") and bookkeeping " << fixed(part("other_us"), 1)
+      << " us.\n\n";
+  if (narrow) {
+    const auto it = narrow->counters.find("draw_us");
+    out << "The 9 deg frame draws only the drogue (1.5k triangles) and its draw still takes "
+        << fixed(it == narrow->counters.end() ? 0 : it->second, 0)
+        << " us: that is llvmpipe's fixed cost per frame (clears, binning, the flush) on this "
+           "machine. Above it the draw grows with the triangles in view.\n\n";
+  }
+  if (floor && mujoco) {
+    out << "On this machine the bare floor (" << fixed(fps(*floor), 0) << " fps) is only "
+        << fixed(mujoco->time_us / floor->time_us, 2) << "x MuJoCo (" << fixed(fps(*mujoco), 0)
+        << " fps) on the same 10k scene, so a LiDAR frame 3x faster than MuJoCo would have to beat "
+           "a depth-only draw of the same triangles by "
+        << fixed(3 * floor->time_us / mujoco->time_us, 2)
+        << "x. What closes the gap to the floor is fewer triangles reaching the rasteriser "
+           "(frustum and back-face culling, both in), not cheaper pixels: replacing the fragment "
+           "shader with a constant did not change the frame time, and switching colour writes off "
+           "saved about 0.12 ms of the draw.\n\n";
+  }
+  out << "Fixed in this round (README, \"Performance\"): the noise stage is 3x faster (PCG64 "
+         "bits and Boost's ziggurat normal instead of mt19937_64 and Box-Muller; rounding without "
+         "libm calls); closed meshes skip their back faces; llvmpipe rasterises on the calling "
+         "thread unless LP_NUM_THREADS says otherwise (the hand-off to its threads cost about "
+         "0.35 ms a frame); the radiometry forms its constants once per frame.\n\n";
 }
 
 std::string cpu_model() {
@@ -309,10 +367,22 @@ int main(int argc, char** argv) {
   if (markdown) {
     std::cout << "# vtr benchmarks\n\nGenerated by `bench/run --markdown`; do not edit by hand "
                  "(the analysis below is part of the generator, bench/bench_table.cc).\n\n"
-              << "**Machine:** " << machine.str() << "\n\n";
+              << "**Machine:** " << machine.str() << "\n\n"
+              << "**Commands:** `bench/run --markdown` runs `scripts/bootstrap.sh bench` (installs "
+                 "libmujoco-dev with the rest, builds `build/release`), then every program in "
+                 "`build/release/bench/` with `--benchmark_repetitions=5 "
+                 "--benchmark_report_aggregates_only=true --benchmark_out=...json`: "
+                 "`flash_lidar_bench`, `osmesa_floor_bench` and `mujoco_render_bench` once with "
+                 "`LP_NUM_THREADS=0` and once with `LP_NUM_THREADS=$(nproc)` (each renderer is "
+                 "shown at its better setting, column \"LP threads\"), `physics_step_bench` and "
+                 "`whole_run_bench` with `LP_NUM_THREADS=0`; then `bench_table --markdown` on the "
+                 "JSON files. All figures are medians of 5 repetitions, wall-clock time. Google "
+                 "Benchmark's \"library was built as DEBUG\" warning is about Debian's "
+                 "libbenchmark, not vtr (built -O2).\n\n";
   } else {
     std::cout << "Machine: " << machine.str() << "\n\n";
   }
   print_report(results, markdown, std::cout);
+  if (markdown) print_analysis(results, std::cout);
   return 0;
 }

@@ -97,18 +97,18 @@ void BM_GroundTestRun(benchmark::State& state) {
   fs::remove_all(out.parent_path());
 }
 
-// Sweep throughput: 8 shortened ground-test runs (2 lenses x 4 noise levels) at --jobs N.
+// Sweep throughput: 12 shortened ground-test runs (3 lenses x 4 noise levels) at --jobs N.
 void BM_SweepThroughput(benchmark::State& state) {
   const auto jobs = state.range(0);
   const fs::path dir = scratch_dir("sweep");
   {
     std::ofstream sweep(dir / "throughput.yaml");
     sweep << "name: throughput\nscenario: " VTR_SOURCE_DIR "/scenarios/ground_test_fov30.yaml\n"
-          << "set: {duration_s: 15, sensors.lidar.record: false, record.overlay: false}\n"
-          << "grid:\n  sensors.lidar.fov_deg: [30, 45]\n"
+          << "set: {duration_s: 20, sensors.lidar.record: false, record.overlay: false}\n"
+          << "grid:\n  sensors.lidar.fov_deg: [9, 30, 45]\n"
           << "  sensors.lidar.noise.range_sigma_m: [0, 0.01, 0.02, 0.04]\n";
   }
-  constexpr int kRuns = 8;
+  constexpr int kRuns = 12;
   for (auto _ : state) {
     fs::remove_all(dir / "out");
     const ChildRun run = run_vtr({"sweep", (dir / "throughput.yaml").string(), "--out",
@@ -151,7 +151,7 @@ BENCHMARK(BM_GroundTestRun)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepThroughput)
-    ->Name("vtr_sweep/8_runs")
+    ->Name("vtr_sweep/12_runs")
     ->ArgName("jobs")
     ->Arg(1)
     ->Arg(2)
