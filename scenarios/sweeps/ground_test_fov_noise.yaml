@@ -1,6 +1,6 @@
 # Seed 000 Sec. 3.5 ground test over the lens, the range noise and the detection threshold:
 # which combinations still catch the drogue? 3 lenses x 3 noise levels x 3 thresholds x 5 seeds
-# = 135 runs (about 6 minutes with --jobs 2 on 2 cores).
+# = 135 runs (about 2.5 minutes with --jobs 2 on 2 cores).
 #
 #   vtr sweep scenarios/sweeps/ground_test_fov_noise.yaml --jobs 2
 #   vtr report sweeps/ground_test_fov_noise --axes sensors.lidar.fov_deg,sensors.lidar.noise.range_sigma_m
