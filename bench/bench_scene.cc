@@ -10,7 +10,7 @@ namespace {
 
 constexpr int kClutterObjects = 16;
 
-// MA-3-sized drogue: a 0.61 m canopy ring, a cone of struts and a centre body, ~1.5k triangles.
+// MA-3-sized drogue: a 0.61 m canopy ring, a cone of struts and a centre body, 2,736 triangles.
 TriangleMesh drogue_mesh() {
   TriangleMesh m;
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
@@ -36,7 +36,7 @@ TriangleMesh drogue_mesh() {
 BenchScene make_bench_scene(const std::string& name, std::size_t triangles) {
   BenchScene scene;
   scene.name = name;
-  BenchObject drogue{drogue_mesh(), Eigen::Isometry3d::Identity(), true};
+  BenchObject drogue{drogue_mesh(), Eigen::Isometry3d::Identity()};
   drogue.X_WO.translation() = Eigen::Vector3d(10, 0, 0);
   // The canopy axis along the line of sight (object z -> world -x).
   drogue.X_WO.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -55,7 +55,7 @@ BenchScene make_bench_scene(const std::string& name, std::size_t triangles) {
     const Eigen::Vector3d direction(std::cos(kOffAxis), std::sin(kOffAxis) * std::cos(around),
                                     std::sin(kOffAxis) * std::sin(around));
     BenchObject clutter{make_sphere_mesh(distance * std::sin(kSubtended), segments),
-                        Eigen::Isometry3d::Identity(), false};
+                        Eigen::Isometry3d::Identity()};
     clutter.X_WO.translation() = distance * direction;
     scene.triangles += clutter.mesh.triangles.size();
     scene.objects.push_back(std::move(clutter));

@@ -16,19 +16,18 @@ namespace vtr::bench {
 struct BenchObject {
   TriangleMesh mesh;       ///< object-frame triangles, metres
   Eigen::Isometry3d X_WO;  ///< object pose in the world
-  bool drogue = false;     ///< the on-axis target (the rest is clutter off the axis)
 };
 
 /// A benchmark scene: a drogue 10 m ahead on the sensor's axis and 16 clutter spheres in a ring
 /// 10 deg off the axis, 20-40 m out, each subtending at most 2.5 deg. A 30 deg view sees all of
-/// it; the 9 deg and 15 x 3.75 deg views see only the drogue.
+/// it; the 9 deg view sees only the drogue, the 15 x 3.75 deg strip also the edges of 4 spheres.
 struct BenchScene {
   std::string name;  ///< "10k", "50k" or "500k"
   std::vector<BenchObject> objects;
   std::size_t triangles = 0;  ///< total over all objects
 };
 
-/// The scene with about `triangles` triangles (at least the drogue's ~1.5k).
+/// The scene with about `triangles` triangles (at least the drogue's 2,736).
 BenchScene make_bench_scene(const std::string& name, std::size_t triangles);
 
 /// The three benchmark scenes: ~10k, ~50k and ~500k triangles.

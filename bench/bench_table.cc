@@ -305,7 +305,7 @@ void print_analysis(const Results& results, std::ostream& out) {
       << " us.\n\n";
   if (narrow) {
     const auto it = narrow->counters.find("draw_us");
-    out << "The 9 deg frame draws only the drogue (1.5k triangles) and its draw still takes "
+    out << "The 9 deg frame draws only the drogue (2.7k triangles) and its draw still takes "
         << fixed(it == narrow->counters.end() ? 0 : it->second, 0)
         << " us: that is llvmpipe's fixed cost per frame (clears, binning, the flush) on this "
            "machine. Above it the draw grows with the triangles in view.\n\n";

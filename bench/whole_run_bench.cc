@@ -45,6 +45,7 @@ ChildRun run_vtr(const std::vector<std::string>& args, bool one_core) {
   }
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
+  if (pid < 0) return {};  // exit_code -1: the benchmark reports the failure
   if (pid == 0) {
     if (one_core) sched_setaffinity(0, sizeof first, &first);
     if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(126);

@@ -200,7 +200,7 @@ void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidar
         range = round_to_nearest(range / z.quantization_m) * z.quantization_m;
     }
     f.range_m[i] = static_cast<float>(range);
-    // a >= threshold > 0 here, so adding one half and truncating rounds to nearest.
+    // a > 0 here, so adding one half and truncating rounds to nearest.
     f.intensity_counts[i] = static_cast<std::uint16_t>(std::min(a, saturation) + 0.5);
     f.flags[i] = saturated ? (kLidarValid | kLidarSaturated) : kLidarValid;
   }

@@ -168,8 +168,9 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
         continue;
       }
       ++stats_.objects_drawn;
-      // From inside its bounding sphere the camera may be inside the solid: draw both sides.
-      const bool outside = (X_CO * mesh.bounds.centre).norm() > mesh.bounds.radius_m;
+      // Within near_m of its bounding sphere the camera may be inside the solid, or the near
+      // plane may cut it open: draw both sides.
+      const bool outside = (X_CO * mesh.bounds.centre).norm() > mesh.bounds.radius_m + model.near_m;
       if (mesh.cull_face != GL_NONE && outside) {
         glEnable(GL_CULL_FACE);
         glCullFace(mesh.cull_face);
