@@ -95,3 +95,12 @@ vtr_test(receiver_aircraft_test models/receiver_aircraft_test.cc LIBS vtr_test_s
 vtr_test(probe_drogue_guidance_test controllers/probe_drogue_guidance_test.cc LIBS vtr_controllers)
 vtr_test(airborne_test integration/airborne_test.cc LIBS vtr_test_support LABELS integration)
 add_dependencies(airborne_test vtr)
+
+# Golden outputs (issue 14): every shipped scenario (short runs) and two shipped sweeps must still
+# give the SHA-256 recorded in tests/data/golden/ before the core refactor. Sanitizer builds are
+# compared by the determinism tests instead (other optimisation level, same code).
+if(NOT VTR_SANITIZE)
+  add_test(NAME golden_outputs
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/golden_hashes.sh check $<TARGET_FILE:vtr>)
+  set_tests_properties(golden_outputs PROPERTIES LABELS integration TIMEOUT 900)
+endif()

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# Golden output hashes: runs every shipped scenario (short where it is long) and two shipped
+# sweeps (shortened), and lists the SHA-256 of every deterministic output file.
+#
+#   scripts/golden_hashes.sh record VTR_BINARY            -> writes tests/data/golden/outputs.sha256
+#   scripts/golden_hashes.sh check  VTR_BINARY [WORK_DIR] -> compares; exit 1 and a diff on change
+#
+# Hashed per run: truth.csv, events.jsonl, estimates.csv, hose.csv and every file under frames/.
+# CSV files are hashed without the columns whose header starts with "air." (the recorded gust,
+# added after the goldens were taken), so the goldens hold the columns that existed before.
+# Sweeps: results.csv without the wall-clock columns (wall_time_s, real_time_factor).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-}
+vtr=${2:-}
+if [ "$mode" != record ] && [ "$mode" != check ] || [ -z "$vtr" ]; then
+  echo "usage: $0 {record|check} VTR_BINARY [WORK_DIR]" >&2
+  exit 2
+fi
+vtr=$(cd "$(dirname "$vtr")" && pwd)/$(basename "$vtr")
+golden="$here/tests/data/golden/outputs.sha256"
+work=${3:-}
+if [ -z "$work" ]; then
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
+mkdir -p "$work"
+
+# Scenario name and the simulated seconds of its short run ("full" = as shipped).
+runs=(
+  "airborne_probe_drogue_calm 6"
+  "airborne_probe_drogue_light 6"
+  "airborne_probe_drogue_moderate 6"
+  "conference_room full"
+  "falling_bodies full"
+  "flash_lidar_demo full"
+  "ground_test_fov30 24"
+  "ground_test_fov45 24"
+  "ground_test_fov9 24"
+  "ground_test_ma3 24"
+  "hose_trail_sweep 6"
+  "mesh_drop full"
+)
+
+# Prints the SHA-256 of a file; CSV files without their "air.*" columns.
+hash_file() {
+  local file=$1
+  case "$file" in
+    *.csv)
+      awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i !~ /^air\./) }
+               { line = ""; sep = ""
+                 for (i = 1; i <= NF; ++i) if (keep[i]) { line = line sep $i; sep = "," }
+                 print line }' "$file" | sha256sum | cut -d' ' -f1
+      ;;
+    *) sha256sum "$file" | cut -d' ' -f1 ;;
+  esac
+}
+
+# Lists "HASH  LABEL/RELATIVE_PATH" for the deterministic files of a run directory.
+hash_run() {
+  local label=$1 dir=$2 rel
+  for rel in truth.csv events.jsonl estimates.csv hose.csv; do
+    [ -f "$dir/$rel" ] && echo "$(hash_file "$dir/$rel")  $label/$rel"
+  done
+  if [ -d "$dir/frames" ]; then
+    (cd "$dir" && find frames -type f | LC_ALL=C sort) | while read -r rel; do
+      echo "$(hash_file "$dir/$rel")  $label/$rel"
+    done
+  fi
+}
+
+# Prints the hash of a sweep's results.csv without the wall-clock column.
+hash_results() {
+  local file=$1
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i != "wall_time_s" && $i != "real_time_factor") }
+           { line = ""; sep = ""
+             for (i = 1; i <= NF; ++i) if (keep[i]) { line = line sep $i; sep = "," }
+             print line }' "$file" | sha256sum | cut -d' ' -f1
+}
+
+out="$work/outputs.sha256"
+: >"$out"
+for entry in "${runs[@]}"; do
+  read -r name seconds <<<"$entry"
+  args=(run "$name" --out "$work/runs/$name" --overwrite)
+  [ "$seconds" != full ] && args+=(--set "duration_s=$seconds")
+  echo "golden: run $name (${seconds} s)" >&2
+  "$vtr" "${args[@]}" >/dev/null
+  hash_run "run/$name" "$work/runs/$name" >>"$out"
+done
+
+# Sweeps: the hose trail sweep as shipped; the ground-test grid with one seed and 20 s runs.
+sweep_dir="$here/scenarios/sweeps"
+cp "$sweep_dir/hose_trail_airspeed.yaml" "$work/hose_trail_airspeed.yaml"
+sed -e "s|^scenario: \.\./|scenario: $here/scenarios/|" -i "$work/hose_trail_airspeed.yaml"
+sed -e "s|^scenario: \.\./|scenario: $here/scenarios/|" \
+  -e 's|^set: {duration_s: 120,|set: {duration_s: 20,|' -e 's|^seeds: 5|seeds: 1|' \
+  "$sweep_dir/ground_test_fov_noise.yaml" >"$work/ground_test_fov_noise.yaml"
+for sweep in hose_trail_airspeed ground_test_fov_noise; do
+  echo "golden: sweep $sweep" >&2
+  rm -rf "$work/sweeps/$sweep"
+  "$vtr" sweep "$work/$sweep.yaml" --out "$work/sweeps/$sweep" --jobs "$(nproc)" >/dev/null
+  echo "$(hash_results "$work/sweeps/$sweep/results.csv")  sweep/$sweep/results.csv" >>"$out"
+done
+
+if [ "$mode" = record ]; then
+  mkdir -p "$(dirname "$golden")"
+  cp "$out" "$golden"
+  echo "golden: wrote $(wc -l <"$golden") hashes to $golden" >&2
+  exit 0
+fi
+if diff -u "$golden" "$out"; then
+  echo "golden: all $(wc -l <"$golden") hashes match" >&2
+else
+  echo "golden: outputs differ from tests/data/golden/outputs.sha256 (outputs kept in $work)" >&2
+  trap - EXIT
+  exit 1
+fi
