@@ -85,8 +85,9 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   info.scenario = base.name;
   info.scenario_file = c.scenario.empty() ? "(default scenario)" : c.scenario;
   info.seed = base.seed;
-  info.sensor = {
-      {"sensor", sensor}, {"type", "flash_lidar"}, {"params", yaml_to_json(sensor_spec->params)}};
+  info.sensor = {{"sensor", sensor},
+                 {"type", "flash_lidar"},
+                 {"params", yaml_to_json(sensor_spec->params.yaml())}};
   for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
   writer->begin(info);
 

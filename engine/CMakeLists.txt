@@ -25,6 +25,7 @@ vtr_library(vtr_engine
   motion.cc
   number_format.cc
   overrides.cc
+  params.cc
   random_stream.cc
   recorder.cc
   rotation.cc

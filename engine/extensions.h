@@ -23,9 +23,12 @@ class World;
 struct ModelType {
   std::string name;         ///< the YAML `model:` value
   std::string description;  ///< one line for `vtr scenarios` / error messages
-  /// Validates the entity's `params` mapping (reject unknown keys!) against the scenario loaded
-  /// so far (materials are known) and returns the params with every default filled in.
-  std::function<YAML::Node(const ConfigNode& params, const Scenario& scenario)> resolve_params;
+  /// Validates the entity's `params` mapping against the scenario loaded so far (materials and
+  /// the entities above are known) and returns the typed params with every default filled in
+  /// (normally resolve_params<P> over the type's visit_params).
+  std::function<ParamSet(const ConfigNode& params, const Scenario& scenario)> resolve_params;
+  /// Every key of `params` with unit, default, bounds and doc (`vtr describe`).
+  std::function<std::vector<ParamRow>()> describe;
   /// Adds the model's bodies (named "ENTITY/PART"), constraints and force callbacks.
   std::function<void(const EntitySpec& entity, const Scenario& scenario, World& world)> build;
 };
@@ -35,8 +38,14 @@ struct ComponentType {
   std::string name;         ///< the YAML `type:` value
   std::string description;  ///< one line
   /// Validates the whole list item (name and type are already read) against the scenario loaded
-  /// so far (entities and sensors before it are known); returns every other key, resolved.
-  std::function<YAML::Node(const ConfigNode& item, const Scenario& scenario)> resolve;
+  /// so far (entities and sensors before it are known); returns every other key as the type's
+  /// typed parameters, resolved (normally resolve_params<P> with other_keys {"name", "type"}).
+  std::function<ParamSet(const ConfigNode& item, const Scenario& scenario)> resolve;
+  /// Every key besides name and type, with unit, default, bounds and doc (`vtr describe`).
+  std::function<std::vector<ParamRow>()> describe;
+  /// Sensors: the output kinds published (e.g. "lidar_frame"); a pipeline's `sensor:` must name
+  /// a sensor that has the kinds it needs.
+  std::vector<std::string> outputs;
   /// Sensors only: creates the run-time instance (the world is fully built).
   std::function<std::unique_ptr<SimSensor>(const SensorSpec& spec, const World& world,
                                            SensorRuntime& runtime)>
@@ -46,6 +55,25 @@ struct ComponentType {
                                              PipelineRuntime& runtime)>
       create_pipeline;
 };
+
+/// Fills a model type's resolve_params and describe from P's visit_params (engine/params.h).
+template <class P>
+void declare_params(ModelType& type, P defaults = P{}) {
+  type.resolve_params = [defaults](const ConfigNode& params, const Scenario& scenario) {
+    return resolve_params(params, scenario, defaults);
+  };
+  type.describe = [defaults] { return describe_params(defaults); };
+}
+
+/// Fills a sensor or pipeline type's resolve and describe from P's visit_params: every key of
+/// the list item besides name and type.
+template <class P>
+void declare_params(ComponentType& type, P defaults = P{}) {
+  type.resolve = [defaults](const ConfigNode& item, const Scenario& scenario) {
+    return resolve_params(item, scenario, defaults, {"name", "type"});
+  };
+  type.describe = [defaults] { return describe_params(defaults); };
+}
 
 /// Name -> type table with "did you mean" lookups.
 template <class T>

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/mesh.h"
+#include "engine/params.h"
 
 namespace vtr {
 
@@ -122,7 +123,7 @@ struct EntitySpec {
   std::string name;                  ///< unique among entities
   std::optional<ShapeSpec> shape;    ///< set for shape entities
   std::string model;                 ///< built-in model type, set for model entities
-  YAML::Node params;                 ///< the model's parameters, every default resolved
+  ParamSet params;                   ///< the model's typed parameters, every default resolved
   PoseSpec pose;                     ///< initial pose
   double mass_kg = 0.0;              ///< 0 = static
   std::string material = "default";  ///< key into Scenario::materials
@@ -133,16 +134,17 @@ struct EntitySpec {
 
 /// A sensor entry: common keys here; the type's own keys, resolved, in `params`.
 struct SensorSpec {
-  std::string name;   ///< unique among sensors
-  std::string type;   ///< registered sensor type
-  YAML::Node params;  ///< every key except name/type, resolved by the type
+  std::string name;  ///< unique among sensors
+  std::string type;  ///< registered sensor type
+  ParamSet params;   ///< every key except name/type: the type's typed parameters, resolved
+  std::vector<std::string> outputs;  ///< output kinds the sensor publishes (ComponentType::outputs)
 };
 
 /// A perception + control pipeline entry (filled by later issues).
 struct PipelineSpec {
-  std::string name;   ///< unique among pipelines
-  std::string type;   ///< registered pipeline type
-  YAML::Node params;  ///< every key except name/type, resolved by the type
+  std::string name;  ///< unique among pipelines
+  std::string type;  ///< registered pipeline type
+  ParamSet params;   ///< every key except name/type: the type's typed parameters, resolved
 };
 
 /// What a run writes besides the summary.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <type_traits>
 
 #include "engine/did_you_mean.h"
 #include "engine/entity_loader.h"
@@ -138,6 +139,7 @@ void load_components(const ConfigNode& list, const TypeRegistry<ComponentType>& 
     }
     spec.params = type->resolve(item, scenario);
     item.reject_unknown_keys();
+    if constexpr (std::is_same_v<Spec, SensorSpec>) spec.outputs = type->outputs;
     out.push_back(std::move(spec));
   }
 }

@@ -97,9 +97,7 @@ void emit_entity(YAML::Emitter& out, const EntitySpec& e) {
     emit_shape(out, *e.shape);
   } else {
     out << YAML::Key << "model" << YAML::Value << e.model;
-    out << YAML::Key << "params" << YAML::Value
-        << (e.params.IsDefined() && !e.params.IsNull() ? e.params
-                                                       : YAML::Node(YAML::NodeType::Map));
+    out << YAML::Key << "params" << YAML::Value << e.params.yaml();
   }
   emit_pose(out, e.pose);
   out << YAML::Key << "material" << YAML::Value << e.material;
@@ -122,10 +120,9 @@ void emit_components(YAML::Emitter& out, const char* key, const std::vector<Spec
   for (const auto& spec : specs) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << spec.name;
     out << YAML::Key << "type" << YAML::Value << spec.type;
-    if (spec.params.IsMap()) {
-      for (auto it = spec.params.begin(); it != spec.params.end(); ++it) {
-        out << YAML::Key << it->first << YAML::Value << it->second;
-      }
+    const YAML::Node& params = spec.params.yaml();
+    for (auto it = params.begin(); it != params.end(); ++it) {
+      out << YAML::Key << it->first << YAML::Value << it->second;
     }
     out << YAML::EndMap;
   }

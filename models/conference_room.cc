@@ -10,37 +10,20 @@
 #include "engine/world.h"
 
 namespace vtr {
-namespace {
+namespace {}  // namespace
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  ConferenceRoomParams p;
-  p.length_m = params.get<double>("length_m", p.length_m);
-  p.width_m = params.get<double>("width_m", p.width_m);
-  p.height_m = params.get<double>("height_m", p.height_m);
-  p.wall_thickness_m = params.get<double>("wall_thickness_m", p.wall_thickness_m);
-  for (const auto& [key, value] : {std::pair{"length_m", p.length_m},
-                                   {"width_m", p.width_m},
-                                   {"height_m", p.height_m},
-                                   {"wall_thickness_m", p.wall_thickness_m}}) {
-    params.check(value > 0.0, key, "must be > 0 metres");
-  }
-  p.ceiling = params.get<bool>("ceiling", p.ceiling);
-  p.floor_material = params.get<std::string>("floor_material", p.floor_material);
-  p.wall_material = params.get<std::string>("wall_material", p.wall_material);
-  require_material(params, "floor_material", p.floor_material, scenario);
-  require_material(params, "wall_material", p.wall_material, scenario);
-  params.reject_unknown_keys();
-
-  YAML::Node out(YAML::NodeType::Map);
-  out["length_m"] = number_node(p.length_m);
-  out["width_m"] = number_node(p.width_m);
-  out["height_m"] = number_node(p.height_m);
-  out["wall_thickness_m"] = number_node(p.wall_thickness_m);
-  out["ceiling"] = p.ceiling;
-  out["floor_material"] = p.floor_material;
-  out["wall_material"] = p.wall_material;
-  return out;
+void visit_params(ParamVisitor& v, ConferenceRoomParams& p) {
+  v.number("length_m", p.length_m, "m", "inside length along the body x (90 ft, seed 000 Sec. 3)")
+      .above(0);
+  v.number("width_m", p.width_m, "m", "inside width along the body y (44 ft)").above(0);
+  v.number("height_m", p.height_m, "m", "floor to ceiling").above(0);
+  v.number("wall_thickness_m", p.wall_thickness_m, "m", "thickness of walls and ceiling").above(0);
+  v.flag("ceiling", p.ceiling, "add a ceiling slab");
+  v.material("floor_material", p.floor_material, "material of the floor (e.g. carpet)");
+  v.material("wall_material", p.wall_material, "material of walls and ceiling");
 }
+
+namespace {
 
 void add_static_box(World& world, const std::string& name, const Eigen::Isometry3d& X_WR,
                     const Eigen::Vector3d& centre_R, const Eigen::Vector3d& size_m,
@@ -60,7 +43,7 @@ void add_static_box(World& world, const std::string& name, const Eigen::Isometry
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const ConferenceRoomParams p = conference_room_params(entity.params);
+  const ConferenceRoomParams& p = entity.params.get<ConferenceRoomParams>();
   const Eigen::Isometry3d X_WR = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
   ShapeSpec plane;
   plane.kind = ShapeSpec::Kind::kPlane;
@@ -94,23 +77,11 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-ConferenceRoomParams conference_room_params(const YAML::Node& params) {
-  ConferenceRoomParams p;
-  p.length_m = params["length_m"].as<double>();
-  p.width_m = params["width_m"].as<double>();
-  p.height_m = params["height_m"].as<double>();
-  p.wall_thickness_m = params["wall_thickness_m"].as<double>();
-  p.ceiling = params["ceiling"].as<bool>();
-  p.floor_material = params["floor_material"].as<std::string>();
-  p.wall_material = params["wall_material"].as<std::string>();
-  return p;
-}
-
 ModelType conference_room_model_type() {
   ModelType type;
   type.name = "conference_room";
   type.description = "90 x 44 ft indoor range of seed 000: floor plane and four walls";
-  type.resolve_params = resolve;
+  declare_params<ConferenceRoomParams>(type);
   type.build = build;
   return type;
 }

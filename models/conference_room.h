@@ -18,8 +18,8 @@ struct ConferenceRoomParams {
   std::string wall_material = "default";   ///< material of walls and ceiling
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-ConferenceRoomParams conference_room_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, ConferenceRoomParams& p);
 
 /// The registry entry: validation, defaults and building. Parts: ENTITY/floor (a plane),
 /// ENTITY/wall_front, wall_back, wall_left, wall_right (boxes), and ENTITY/ceiling if enabled.

@@ -24,49 +24,39 @@ constexpr double kHeadMass = 3.0;
 constexpr double kTractionStiffness = 4000.0;  // N per m/s of tyre slip
 constexpr double kPi = 3.141592653589793;
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  GroundRobotParams p;
-  p.base_size_m = params.get<Eigen::Vector3d>("base_size_m", p.base_size_m);
-  params.check((p.base_size_m.array() > 0).all(), "base_size_m", "every size must be > 0 metres");
-  struct Positive {
-    const char* key;
-    double* value;
-    const char* unit;
-  };
-  const Positive positives[] = {
-      {"base_mass_kg", &p.base_mass_kg, "kg"},
-      {"wheel_track_m", &p.wheel_track_m, "metres"},
-      {"wheel_friction", &p.wheel_friction, ""},
-      {"max_speed_mps", &p.max_speed_mps, "m/s"},
-      {"max_accel_mps2", &p.max_accel_mps2, "m/s^2"},
-      {"max_yaw_rate_degps", &p.max_yaw_rate_degps, "deg/s"},
-      {"max_yaw_accel_degps2", &p.max_yaw_accel_degps2, "deg/s^2"},
-      {"turret_limit_deg", &p.turret_limit_deg, "degrees"},
-      {"turret_max_rate_degps", &p.turret_max_rate_degps, "deg/s"},
-      {"turret_max_accel_degps2", &p.turret_max_accel_degps2, "deg/s^2"},
-      {"lift_travel_m", &p.lift_travel_m, "metres"},
-      {"lift_min_height_m", &p.lift_min_height_m, "metres"},
-      {"lift_max_speed_mps", &p.lift_max_speed_mps, "m/s"},
-      {"lift_max_accel_mps2", &p.lift_max_accel_mps2, "m/s^2"},
-  };
-  YAML::Node out(YAML::NodeType::Map);
-  out["base_size_m"] = vector_node(p.base_size_m);
-  for (const Positive& item : positives) {
-    *item.value = params.get<double>(item.key, *item.value);
-    params.check(*item.value > 0.0, item.key, std::string("must be > 0 ") + item.unit);
-    out[item.key] = number_node(*item.value);
-  }
-  params.check(p.turret_limit_deg <= 170.0, "turret_limit_deg", "must be <= 170 degrees");
-  p.lift_initial_m = params.get<double>("lift_initial_m", p.lift_initial_m);
-  params.check(p.lift_initial_m >= 0.0 && p.lift_initial_m <= p.lift_travel_m, "lift_initial_m",
-               "must lie in [0, lift_travel_m]");
-  out["lift_initial_m"] = number_node(p.lift_initial_m);
-  p.body_material = params.get<std::string>("body_material", p.body_material);
-  require_material(params, "body_material", p.body_material, scenario);
-  out["body_material"] = p.body_material;
-  params.reject_unknown_keys();
-  return out;
+}  // namespace
+
+void visit_params(ParamVisitor& v, GroundRobotParams& p) {
+  v.vector3("base_size_m", p.base_size_m, "m", "base box edge lengths");
+  v.require((p.base_size_m.array() > 0).all(), "base_size_m", "every size must be > 0 metres");
+  v.number("base_mass_kg", p.base_mass_kg, "kg", "base mass").above(0);
+  v.number("wheel_track_m", p.wheel_track_m, "m", "distance between the wheel lines").above(0);
+  v.number("wheel_friction", p.wheel_friction, "", "tyre friction coefficient").above(0);
+  v.number("max_speed_mps", p.max_speed_mps, "m/s", "base speed limit").above(0);
+  v.number("max_accel_mps2", p.max_accel_mps2, "m/s^2", "base acceleration limit").above(0);
+  v.number("max_yaw_rate_degps", p.max_yaw_rate_degps, "deg/s", "base turn-rate limit").above(0);
+  v.number("max_yaw_accel_degps2", p.max_yaw_accel_degps2, "deg/s^2", "base turn acceleration")
+      .above(0);
+  v.number("turret_limit_deg", p.turret_limit_deg, "deg", "pan limit switches at +-this")
+      .above(0)
+      .at_most(170);
+  v.number("turret_max_rate_degps", p.turret_max_rate_degps, "deg/s", "pan rate limit").above(0);
+  v.number("turret_max_accel_degps2", p.turret_max_accel_degps2, "deg/s^2", "pan acceleration")
+      .above(0);
+  v.number("lift_travel_m", p.lift_travel_m, "m", "scissor-lift travel (20 in, seed 000 Sec. 3.2)")
+      .above(0);
+  v.number("lift_min_height_m", p.lift_min_height_m, "m", "sensor head height with the lift down")
+      .above(0);
+  v.number("lift_max_speed_mps", p.lift_max_speed_mps, "m/s", "lift speed limit").above(0);
+  v.number("lift_max_accel_mps2", p.lift_max_accel_mps2, "m/s^2", "lift acceleration limit")
+      .above(0);
+  v.number("lift_initial_m", p.lift_initial_m, "m", "lift extension at the start");
+  v.require(p.lift_initial_m >= 0.0 && p.lift_initial_m <= p.lift_travel_m, "lift_initial_m",
+            "must lie in [0, lift_travel_m]");
+  v.material("body_material", p.body_material, "material of the robot");
 }
+
+namespace {
 
 // The motion controller (seed 000 Sec. 3.2, the Arduino) and the drive physics of one robot.
 class GroundRobotDrive {
@@ -179,7 +169,7 @@ std::size_t add_part(World& world, const std::string& name, const ShapeSpec& sha
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const GroundRobotParams p = ground_robot_params(entity.params);
+  const GroundRobotParams& p = entity.params.get<GroundRobotParams>();
   const Eigen::Isometry3d X_WR =
       pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);  // footprint centre
   const MaterialSpec& material = scenario.materials.at(p.body_material);
@@ -259,34 +249,12 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-GroundRobotParams ground_robot_params(const YAML::Node& n) {
-  GroundRobotParams p;
-  for (int i = 0; i < 3; ++i) p.base_size_m[i] = n["base_size_m"][i].as<double>();
-  p.base_mass_kg = n["base_mass_kg"].as<double>();
-  p.wheel_track_m = n["wheel_track_m"].as<double>();
-  p.wheel_friction = n["wheel_friction"].as<double>();
-  p.max_speed_mps = n["max_speed_mps"].as<double>();
-  p.max_accel_mps2 = n["max_accel_mps2"].as<double>();
-  p.max_yaw_rate_degps = n["max_yaw_rate_degps"].as<double>();
-  p.max_yaw_accel_degps2 = n["max_yaw_accel_degps2"].as<double>();
-  p.turret_limit_deg = n["turret_limit_deg"].as<double>();
-  p.turret_max_rate_degps = n["turret_max_rate_degps"].as<double>();
-  p.turret_max_accel_degps2 = n["turret_max_accel_degps2"].as<double>();
-  p.lift_travel_m = n["lift_travel_m"].as<double>();
-  p.lift_min_height_m = n["lift_min_height_m"].as<double>();
-  p.lift_max_speed_mps = n["lift_max_speed_mps"].as<double>();
-  p.lift_max_accel_mps2 = n["lift_max_accel_mps2"].as<double>();
-  p.lift_initial_m = n["lift_initial_m"].as<double>();
-  p.body_material = n["body_material"].as<std::string>();
-  return p;
-}
-
 ModelType ground_robot_model_type() {
   ModelType type;
   type.name = "ground_robot";
   type.description =
       "seed 000 Fig. 9-11 robot: differential-drive base, +-90 deg turret, 0.508 m scissor lift";
-  type.resolve_params = resolve;
+  declare_params<GroundRobotParams>(type);
   type.build = build;
   return type;
 }

@@ -34,8 +34,8 @@ struct GroundRobotParams {
   std::string body_material = "default";  ///< material of every part
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-GroundRobotParams ground_robot_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, GroundRobotParams& p);
 
 /// The robot's command and feedback, published as World port "ENTITY" (see World::port).
 /// A pipeline writes `command`; the robot's motion controller fills `feedback` every substep.

@@ -30,63 +30,44 @@ constexpr double kAuthoredBodyLengthM = 0.30;  // centre-body length
 constexpr double kBandWidthM = 0.1016;         // canopy ring band (4 in), as authored
 constexpr double kDrogueRadiusOfGyrationM = 0.25;
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  HoseDrogueParams p;
-  YAML::Node out(YAML::NodeType::Map);
-  p.tanker = params.require<std::string>("tanker");
-  const EntitySpec* tanker = scenario.find_entity(p.tanker);
-  if (tanker == nullptr || tanker->model != "tanker")
-    params.child("tanker").fail("no tanker entity named '" + p.tanker +
-                                "' (define a `model: tanker` entity above this one)");
-  out["tanker"] = p.tanker;
-  auto positive = [&](const char* key, double& value) {
-    value = params.get<double>(key, value);
-    params.check(value > 0.0, key, "must be > 0");
-    out[key] = number_node(value);
-  };
-  positive("length_m", p.length_m);
-  const std::int64_t links = params.get<std::int64_t>("links", p.links);
-  params.check(links >= 1 && links <= 200, "links", "must be a whole number in [1, 200]");
-  p.links = static_cast<int>(links);
-  out["links"] = p.links;
-  if (p.links == 1) p.first_link_m = p.length_m;
-  positive("first_link_m", p.first_link_m);
-  params.check(
+}  // namespace
+
+void visit_params(ParamVisitor& v, HoseDrogueParams& p) {
+  v.entity("tanker", p.tanker, {"tanker"}, "the tanker entity (defined above this one)");
+  v.number("length_m", p.length_m, "m", "hose length").above(0);
+  v.integer("links", p.links, "", "number of rigid links N").within(1, 200);
+  if (v.parsing() && p.links == 1) p.first_link_m = p.length_m;
+  v.number("first_link_m", p.first_link_m, "m",
+           "length of the link at the tanker (the rest share length_m - first_link_m)")
+      .above(0);
+  v.require(
       p.links == 1 ? std::abs(p.first_link_m - p.length_m) < 1e-12 : p.first_link_m < p.length_m,
       "first_link_m",
       p.links == 1 ? "must equal length_m for a single link" : "must be < length_m");
-  positive("linear_density_kgpm", p.linear_density_kgpm);
-  positive("outer_radius_m", p.outer_radius_m);
-  positive("drogue_mass_kg", p.drogue_mass_kg);
-  positive("drogue_diameter_m", p.drogue_diameter_m);
-  params.check(p.drogue_diameter_m > 2.0 * 4 * kInch, "drogue_diameter_m",
-               "must exceed 8 in (the capture radius is 4 in inside the ring)");
-  p.drogue_cd = params.get<double>("drogue_cd", p.drogue_cd);
-  params.check(p.drogue_cd >= 0.0, "drogue_cd", "must be >= 0");
-  out["drogue_cd"] = number_node(p.drogue_cd);
-  if (params.has("normal_cd")) {
-    p.normal_cd = params.require<double>("normal_cd");
-    params.check(*p.normal_cd >= 0.0, "normal_cd", "must be >= 0");
-    out["normal_cd"] = number_node(*p.normal_cd);
-  }
-  p.aerodynamics = params.get<bool>("aerodynamics", p.aerodynamics);
-  out["aerodynamics"] = p.aerodynamics;
-  p.reel_take_up = params.get<bool>("reel_take_up", p.reel_take_up);
-  out["reel_take_up"] = p.reel_take_up;
-  positive("reel_mass_kg", p.reel_mass_kg);
-  positive("reel_tension_n", p.reel_tension_n);
-  positive("reel_travel_m", p.reel_travel_m);
-  for (auto [key, value] : {std::pair{"hose_material", &p.hose_material},
-                            {"ring_material", &p.ring_material},
-                            {"canopy_material", &p.canopy_material},
-                            {"centre_body_material", &p.centre_body_material}}) {
-    *value = params.get<std::string>(key, *value);
-    require_material(params, key, *value, scenario);
-    out[key] = *value;
-  }
-  params.reject_unknown_keys();
-  return out;
+  v.number("linear_density_kgpm", p.linear_density_kgpm, "kg/m", "hose mass per length").above(0);
+  v.number("outer_radius_m", p.outer_radius_m, "m", "hose outer radius").above(0);
+  v.number("drogue_mass_kg", p.drogue_mass_kg, "kg", "drogue mass").above(0);
+  v.number("drogue_diameter_m", p.drogue_diameter_m, "m", "canopy ring outer diameter").above(0);
+  v.require(p.drogue_diameter_m > 2.0 * 4 * kInch, "drogue_diameter_m",
+            "must exceed 8 in (the capture radius is 4 in inside the ring)");
+  v.number("drogue_cd", p.drogue_cd, "", "drogue drag coefficient on pi D^2 / 4").at_least(0);
+  v.optional_number("normal_cd", p.normal_cd, "",
+                    "fixes the hose cross-flow C_d (absent: the Reynolds-number law)")
+      .at_least(0);
+  v.flag("aerodynamics", p.aerodynamics, "false: no hose or drogue air loads (energy checks)");
+  v.flag("reel_take_up", p.reel_take_up, "the hose leaves from a sprung reel carriage");
+  v.number("reel_mass_kg", p.reel_mass_kg, "kg", "equivalent mass of the drum (RflySimAAR)")
+      .above(0);
+  v.number("reel_tension_n", p.reel_tension_n, "N", "take-up force (RflySimAAR initial tension)")
+      .above(0);
+  v.number("reel_travel_m", p.reel_travel_m, "m", "how far the reel can take the hose in").above(0);
+  v.material("hose_material", p.hose_material, "what the LiDAR sees of the hose");
+  v.material("ring_material", p.ring_material, "the canopy ring band");
+  v.material("canopy_material", p.canopy_material, "the canopy fabric");
+  v.material("centre_body_material", p.centre_body_material, "the centre body (coupling)");
 }
+
+namespace {
 
 // An MA-3 asset turned to lead with its centre body, scaled, then shifted by `x` along +x.
 std::shared_ptr<const TriangleMesh> drogue_part(const std::string& asset, double scale, double x,
@@ -159,7 +140,7 @@ class HoseAerodynamics {
 };
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const HoseDrogueParams p = hose_drogue_params(entity.params);
+  const HoseDrogueParams& p = entity.params.get<HoseDrogueParams>();
   const auto tanker = world.port<TankerPort>(p.tanker);
   const auto air = world.port<AirMass>("air");
   const HoseChain chain = hose_chain(p);
@@ -311,30 +292,6 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-HoseDrogueParams hose_drogue_params(const YAML::Node& n) {
-  HoseDrogueParams p;
-  p.tanker = n["tanker"].as<std::string>();
-  p.length_m = n["length_m"].as<double>();
-  p.links = n["links"].as<int>();
-  p.first_link_m = n["first_link_m"].as<double>();
-  p.linear_density_kgpm = n["linear_density_kgpm"].as<double>();
-  p.outer_radius_m = n["outer_radius_m"].as<double>();
-  p.drogue_mass_kg = n["drogue_mass_kg"].as<double>();
-  p.drogue_diameter_m = n["drogue_diameter_m"].as<double>();
-  p.drogue_cd = n["drogue_cd"].as<double>();
-  if (n["normal_cd"]) p.normal_cd = n["normal_cd"].as<double>();
-  p.aerodynamics = n["aerodynamics"].as<bool>();
-  p.reel_take_up = n["reel_take_up"].as<bool>();
-  p.reel_mass_kg = n["reel_mass_kg"].as<double>();
-  p.reel_tension_n = n["reel_tension_n"].as<double>();
-  p.reel_travel_m = n["reel_travel_m"].as<double>();
-  p.hose_material = n["hose_material"].as<std::string>();
-  p.ring_material = n["ring_material"].as<std::string>();
-  p.canopy_material = n["canopy_material"].as<std::string>();
-  p.centre_body_material = n["centre_body_material"].as<std::string>();
-  return p;
-}
-
 HoseChain hose_chain(const HoseDrogueParams& p) {
   HoseChain c;
   c.link_lengths_m.push_back(p.first_link_m);
@@ -354,7 +311,7 @@ ModelType hose_drogue_model_type() {
   ModelType type;
   type.name = "hose_drogue";
   type.description = "refuelling hose (rigid links, aero loads) and MA-3 drogue behind a tanker";
-  type.resolve_params = resolve;
+  declare_params<HoseDrogueParams>(type);
   type.build = build;
   return type;
 }

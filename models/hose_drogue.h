@@ -47,8 +47,8 @@ struct HoseDrogueParams {
   std::string centre_body_material = "default";  ///< the centre body (coupling)
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-HoseDrogueParams hose_drogue_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, HoseDrogueParams& p);
 
 /// The chain described by the params (link lengths from the tanker down).
 HoseChain hose_chain(const HoseDrogueParams& params);

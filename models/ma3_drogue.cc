@@ -17,30 +17,23 @@ namespace {
 constexpr double kAuthoredDiameterM = 0.6858;  // the size the assets are authored at
 constexpr double kBandWidthM = 0.1016;         // the canopy ring's 4 in band, as authored
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  Ma3DrogueParams p;
-  p.outer_diameter_m = params.get<double>("outer_diameter_m", p.outer_diameter_m);
-  params.check(p.outer_diameter_m > 0.0, "outer_diameter_m", "must be > 0 metres");
-  YAML::Node out(YAML::NodeType::Map);
-  out["outer_diameter_m"] = number_node(p.outer_diameter_m);
-  for (auto [key, value] : {std::pair{"ring_material", &p.ring_material},
-                            {"canopy_material", &p.canopy_material},
-                            {"centre_body_material", &p.centre_body_material}}) {
-    *value = params.get<std::string>(key, *value);
-    require_material(params, key, *value, scenario);
-    out[key] = *value;
-  }
-  p.motion_amplitude_m = params.get<double>("motion_amplitude_m", p.motion_amplitude_m);
-  p.motion_rate_hz = params.get<double>("motion_rate_hz", p.motion_rate_hz);
-  params.check(p.motion_amplitude_m >= 0.0, "motion_amplitude_m", "must be >= 0 metres");
-  params.check(p.motion_rate_hz >= 0.0, "motion_rate_hz", "must be >= 0 Hz");
-  p.motion_random_phase = params.get<bool>("motion_random_phase", p.motion_random_phase);
-  out["motion_amplitude_m"] = number_node(p.motion_amplitude_m);
-  out["motion_rate_hz"] = number_node(p.motion_rate_hz);
-  out["motion_random_phase"] = p.motion_random_phase;
-  params.reject_unknown_keys();
-  return out;
+}  // namespace
+
+void visit_params(ParamVisitor& v, Ma3DrogueParams& p) {
+  v.number("outer_diameter_m", p.outer_diameter_m, "m", "canopy ring outer diameter (27 in)")
+      .above(0);
+  v.material("ring_material", p.ring_material, "the canopy ring band");
+  v.material("canopy_material", p.canopy_material, "the canopy fabric");
+  v.material("centre_body_material", p.centre_body_material, "the centre body (coupling)");
+  v.number("motion_amplitude_m", p.motion_amplitude_m, "m",
+           "plane movement amplitude A (seed 000 Table 1); 0 = still")
+      .at_least(0);
+  v.number("motion_rate_hz", p.motion_rate_hz, "Hz", "plane movement rate f").at_least(0);
+  v.flag("motion_random_phase", p.motion_random_phase,
+         "start the movement at phases drawn from the run seed");
 }
+
+namespace {
 
 std::size_t add_part(World& world, const EntitySpec& entity, const std::string& part,
                      const std::string& asset, double scale, const std::string& material,
@@ -57,7 +50,7 @@ std::size_t add_part(World& world, const EntitySpec& entity, const std::string& 
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const Ma3DrogueParams p = ma3_drogue_params(entity.params);
+  const Ma3DrogueParams& p = entity.params.get<Ma3DrogueParams>();
   const double scale = p.outer_diameter_m / kAuthoredDiameterM;
   const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
                                            p.motion_random_phase, scenario.seed, entity.name);
@@ -73,23 +66,11 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-Ma3DrogueParams ma3_drogue_params(const YAML::Node& n) {
-  Ma3DrogueParams p;
-  p.outer_diameter_m = n["outer_diameter_m"].as<double>();
-  p.ring_material = n["ring_material"].as<std::string>();
-  p.canopy_material = n["canopy_material"].as<std::string>();
-  p.centre_body_material = n["centre_body_material"].as<std::string>();
-  p.motion_amplitude_m = n["motion_amplitude_m"].as<double>();
-  p.motion_rate_hz = n["motion_rate_hz"].as<double>();
-  p.motion_random_phase = n["motion_random_phase"].as<bool>();
-  return p;
-}
-
 ModelType ma3_drogue_model_type() {
   ModelType type;
   type.name = "ma3_drogue";
   type.description = "MA-3 drogue meshes (glTF): retro canopy ring, canopy, centre body";
-  type.resolve_params = resolve;
+  declare_params<Ma3DrogueParams>(type);
   type.build = build;
   return type;
 }

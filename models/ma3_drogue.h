@@ -22,8 +22,8 @@ struct Ma3DrogueParams {
   bool motion_random_phase = false;              ///< start phases drawn from the run's seed
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-Ma3DrogueParams ma3_drogue_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, Ma3DrogueParams& p);
 
 /// The registry entry. Parts: ENTITY/canopy_ring (truth.csv origin = ring centre),
 /// ENTITY/canopy and ENTITY/centre_body, all kinematic on one trajectory; other bodies pass

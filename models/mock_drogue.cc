@@ -19,52 +19,36 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  MockDrogueParams p;
-  p.outer_diameter_m = params.get<double>("outer_diameter_m", p.outer_diameter_m);
-  p.inner_ring_diameter_m = params.get<double>("inner_ring_diameter_m", p.inner_ring_diameter_m);
-  p.tape_width_m = params.get<double>("tape_width_m", p.tape_width_m);
-  p.ring_thickness_m = params.get<double>("ring_thickness_m", p.ring_thickness_m);
-  p.centre_body_offset_m = params.get<double>("centre_body_offset_m", p.centre_body_offset_m);
-  p.rod_radius_m = params.get<double>("rod_radius_m", p.rod_radius_m);
-  for (const auto& [key, value] : {std::pair{"outer_diameter_m", p.outer_diameter_m},
-                                   {"inner_ring_diameter_m", p.inner_ring_diameter_m},
-                                   {"tape_width_m", p.tape_width_m},
-                                   {"ring_thickness_m", p.ring_thickness_m},
-                                   {"rod_radius_m", p.rod_radius_m}}) {
-    params.check(value > 0.0, key, "must be > 0 metres");
-  }
-  params.check(p.centre_body_offset_m >= 0.0, "centre_body_offset_m", "must be >= 0 metres");
-  params.check(p.inner_ring_diameter_m < p.outer_diameter_m - 2 * p.tape_width_m,
-               "inner_ring_diameter_m",
-               "the centre-body ring must fit inside the canopy ring's tape");
-  params.check(2 * p.tape_width_m < p.inner_ring_diameter_m, "tape_width_m",
-               "each tape ring needs a hole: 2 * tape_width_m < inner_ring_diameter_m");
-  p.tape_material = params.get<std::string>("tape_material", p.tape_material);
-  p.rod_material = params.get<std::string>("rod_material", p.rod_material);
-  require_material(params, "tape_material", p.tape_material, scenario);
-  require_material(params, "rod_material", p.rod_material, scenario);
-  p.motion_amplitude_m = params.get<double>("motion_amplitude_m", p.motion_amplitude_m);
-  p.motion_rate_hz = params.get<double>("motion_rate_hz", p.motion_rate_hz);
-  params.check(p.motion_amplitude_m >= 0.0, "motion_amplitude_m", "must be >= 0 metres");
-  params.check(p.motion_rate_hz >= 0.0, "motion_rate_hz", "must be >= 0 Hz");
-  p.motion_random_phase = params.get<bool>("motion_random_phase", p.motion_random_phase);
-  params.reject_unknown_keys();
+}  // namespace
 
-  YAML::Node out(YAML::NodeType::Map);
-  out["outer_diameter_m"] = number_node(p.outer_diameter_m);
-  out["inner_ring_diameter_m"] = number_node(p.inner_ring_diameter_m);
-  out["tape_width_m"] = number_node(p.tape_width_m);
-  out["ring_thickness_m"] = number_node(p.ring_thickness_m);
-  out["centre_body_offset_m"] = number_node(p.centre_body_offset_m);
-  out["rod_radius_m"] = number_node(p.rod_radius_m);
-  out["tape_material"] = p.tape_material;
-  out["rod_material"] = p.rod_material;
-  out["motion_amplitude_m"] = number_node(p.motion_amplitude_m);
-  out["motion_rate_hz"] = number_node(p.motion_rate_hz);
-  out["motion_random_phase"] = p.motion_random_phase;
-  return out;
+void visit_params(ParamVisitor& v, MockDrogueParams& p) {
+  v.number("outer_diameter_m", p.outer_diameter_m, "m", "canopy ring outer diameter (27 in)")
+      .above(0);
+  v.number("inner_ring_diameter_m", p.inner_ring_diameter_m, "m", "centre-body ring outer diameter")
+      .above(0);
+  v.number("tape_width_m", p.tape_width_m, "m", "width of the retro-reflective tape rings")
+      .above(0);
+  v.number("ring_thickness_m", p.ring_thickness_m, "m", "ring thickness along the drogue axis")
+      .above(0);
+  v.number("centre_body_offset_m", p.centre_body_offset_m, "m",
+           "centre-body ring behind the canopy ring, along the axis")
+      .at_least(0);
+  v.number("rod_radius_m", p.rod_radius_m, "m", "radius of the rods that hold the rings").above(0);
+  v.require(p.inner_ring_diameter_m < p.outer_diameter_m - 2 * p.tape_width_m,
+            "inner_ring_diameter_m", "the centre-body ring must fit inside the canopy ring's tape");
+  v.require(2 * p.tape_width_m < p.inner_ring_diameter_m, "tape_width_m",
+            "each tape ring needs a hole: 2 * tape_width_m < inner_ring_diameter_m");
+  v.material("tape_material", p.tape_material, "material of the tape rings");
+  v.material("rod_material", p.rod_material, "material of the rods");
+  v.number("motion_amplitude_m", p.motion_amplitude_m, "m",
+           "plane movement amplitude A (seed 000 Table 1); 0 = still")
+      .at_least(0);
+  v.number("motion_rate_hz", p.motion_rate_hz, "Hz", "plane movement rate f").at_least(0);
+  v.flag("motion_random_phase", p.motion_random_phase,
+         "start the movement at phases drawn from the run seed");
 }
+
+namespace {
 
 // A ring or rod placed in the drogue frame: ring axes (body z of the primitive) along drogue +x.
 Eigen::Isometry3d along_x(double x) {
@@ -75,7 +59,7 @@ Eigen::Isometry3d along_x(double x) {
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const MockDrogueParams p = mock_drogue_params(entity.params);
+  const MockDrogueParams& p = entity.params.get<MockDrogueParams>();
   const double r_out = 0.5 * p.outer_diameter_m, r_in_ring = 0.5 * p.inner_ring_diameter_m;
   ShapeSpec canopy_ring;
   canopy_ring.kind = ShapeSpec::Kind::kAnnulus;
@@ -134,28 +118,12 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-MockDrogueParams mock_drogue_params(const YAML::Node& n) {
-  MockDrogueParams p;
-  p.outer_diameter_m = n["outer_diameter_m"].as<double>();
-  p.inner_ring_diameter_m = n["inner_ring_diameter_m"].as<double>();
-  p.tape_width_m = n["tape_width_m"].as<double>();
-  p.ring_thickness_m = n["ring_thickness_m"].as<double>();
-  p.centre_body_offset_m = n["centre_body_offset_m"].as<double>();
-  p.rod_radius_m = n["rod_radius_m"].as<double>();
-  p.tape_material = n["tape_material"].as<std::string>();
-  p.rod_material = n["rod_material"].as<std::string>();
-  p.motion_amplitude_m = n["motion_amplitude_m"].as<double>();
-  p.motion_rate_hz = n["motion_rate_hz"].as<double>();
-  p.motion_random_phase = n["motion_random_phase"].as<bool>();
-  return p;
-}
-
 ModelType mock_drogue_model_type() {
   ModelType type;
   type.name = "mock_drogue";
   type.description =
       "seed 000 Fig. 12 drogue mock-up: two retro-reflective rings and three rods, plane movement";
-  type.resolve_params = resolve;
+  declare_params<MockDrogueParams>(type);
   type.build = build;
   return type;
 }

@@ -27,8 +27,8 @@ struct MockDrogueParams {
   bool motion_random_phase = false;       ///< start phases drawn from the run's seed
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-MockDrogueParams mock_drogue_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, MockDrogueParams& p);
 
 /// The registry entry. Parts: ENTITY/rings (both tape rings) and ENTITY/rods, both kinematic on the
 /// same trajectory; truth.csv records ENTITY/rings, whose origin is the canopy ring's centre.

@@ -19,34 +19,27 @@ constexpr double kFuselageLength = 15.0, kFuselageRadius = 0.8;
 const Eigen::Vector3d kWingSize{3.5, 10.0, 0.3};
 const Eigen::Vector3d kFinSize{3.0, 0.3, 3.0};
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  ReceiverAircraftParams p;
-  YAML::Node out(YAML::NodeType::Map);
-  auto positive = [&](const char* key, double& value) {
-    value = params.get<double>(key, value);
-    params.check(value > 0.0, key, "must be > 0");
-    out[key] = number_node(value);
-  };
-  positive("mass_kg", p.mass_kg);
-  p.inertia_kgm2 = params.get<Eigen::Vector3d>("inertia_kgm2", p.inertia_kgm2);
-  params.check(p.inertia_kgm2.minCoeff() > 0.0, "inertia_kgm2", "every component must be > 0");
-  out["inertia_kgm2"] = vector_node(p.inertia_kgm2);
-  p.probe_base_xyz_m = params.get<Eigen::Vector3d>("probe_base_xyz_m", p.probe_base_xyz_m);
-  p.probe_tip_xyz_m = params.get<Eigen::Vector3d>("probe_tip_xyz_m", p.probe_tip_xyz_m);
-  params.check(p.probe_tip_xyz_m.x() > p.probe_base_xyz_m.x(), "probe_tip_xyz_m",
-               "the probe tip must lie ahead (+x) of probe_base_xyz_m");
-  out["probe_base_xyz_m"] = vector_node(p.probe_base_xyz_m);
-  out["probe_tip_xyz_m"] = vector_node(p.probe_tip_xyz_m);
-  positive("probe_radius_m", p.probe_radius_m);
-  positive("velocity_time_constant_s", p.velocity_time_constant_s);
-  positive("attitude_time_constant_s", p.attitude_time_constant_s);
-  positive("max_accel_mps2", p.max_accel_mps2);
-  p.body_material = params.get<std::string>("body_material", p.body_material);
-  require_material(params, "body_material", p.body_material, scenario);
-  out["body_material"] = p.body_material;
-  params.reject_unknown_keys();
-  return out;
+}  // namespace
+
+void visit_params(ParamVisitor& v, ReceiverAircraftParams& p) {
+  v.number("mass_kg", p.mass_kg, "kg", "aircraft mass (F-16 class)").above(0);
+  v.vector3("inertia_kgm2", p.inertia_kgm2, "kg m^2", "principal inertia Ixx, Iyy, Izz");
+  v.require(p.inertia_kgm2.minCoeff() > 0.0, "inertia_kgm2", "every component must be > 0");
+  v.vector3("probe_base_xyz_m", p.probe_base_xyz_m, "m",
+            "where the probe leaves the fuselage, body frame");
+  v.vector3("probe_tip_xyz_m", p.probe_tip_xyz_m, "m", "the probe tip (nozzle), body frame");
+  v.require(p.probe_tip_xyz_m.x() > p.probe_base_xyz_m.x(), "probe_tip_xyz_m",
+            "the probe tip must lie ahead (+x) of probe_base_xyz_m");
+  v.number("probe_radius_m", p.probe_radius_m, "m", "probe tube radius").above(0);
+  v.number("velocity_time_constant_s", p.velocity_time_constant_s, "s", "velocity-loop lag")
+      .above(0);
+  v.number("attitude_time_constant_s", p.attitude_time_constant_s, "s", "attitude-loop lag")
+      .above(0);
+  v.number("max_accel_mps2", p.max_accel_mps2, "m/s^2", "commanded acceleration limit").above(0);
+  v.material("body_material", p.body_material, "fuselage, wings and probe");
 }
+
+namespace {
 
 Eigen::Isometry3d along(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -94,7 +87,7 @@ class Autopilot {
 };
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const ReceiverAircraftParams p = receiver_aircraft_params(entity.params);
+  const ReceiverAircraftParams& p = entity.params.get<ReceiverAircraftParams>();
   auto compound = std::make_unique<btCompoundShape>();
   auto child = [&](std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& X) {
     compound->addChildShape(to_bt(X), world.own_shape(std::move(shape)));
@@ -144,28 +137,11 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-ReceiverAircraftParams receiver_aircraft_params(const YAML::Node& n) {
-  ReceiverAircraftParams p;
-  auto vec = [&](const char* key) {
-    return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
-  };
-  p.mass_kg = n["mass_kg"].as<double>();
-  p.inertia_kgm2 = vec("inertia_kgm2");
-  p.probe_base_xyz_m = vec("probe_base_xyz_m");
-  p.probe_tip_xyz_m = vec("probe_tip_xyz_m");
-  p.probe_radius_m = n["probe_radius_m"].as<double>();
-  p.velocity_time_constant_s = n["velocity_time_constant_s"].as<double>();
-  p.attitude_time_constant_s = n["attitude_time_constant_s"].as<double>();
-  p.max_accel_mps2 = n["max_accel_mps2"].as<double>();
-  p.body_material = n["body_material"].as<std::string>();
-  return p;
-}
-
 ModelType receiver_aircraft_model_type() {
   ModelType type;
   type.name = "receiver_aircraft";
   type.description = "probe-equipped receiver: rigid body, first-order velocity/attitude autopilot";
-  type.resolve_params = resolve;
+  declare_params<ReceiverAircraftParams>(type);
   type.build = build;
   return type;
 }

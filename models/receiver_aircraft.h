@@ -25,8 +25,8 @@ struct ReceiverAircraftParams {
   std::string body_material = "default";              ///< fuselage, wings and probe
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-ReceiverAircraftParams receiver_aircraft_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, ReceiverAircraftParams& p);
 
 /// The receiver's autopilot interface, World port "ENTITY".
 struct ReceiverAircraftPort {

@@ -13,31 +13,23 @@
 #include "models/scripted_part.h"
 
 namespace vtr {
-namespace {
+namespace {}  // namespace
 
-YAML::Node resolve(const ConfigNode& params, const Scenario& scenario) {
-  TankerParams p;
-  YAML::Node out(YAML::NodeType::Map);
-  p.airspeed_mps = params.get<double>("airspeed_mps", p.airspeed_mps);
-  params.check(p.airspeed_mps > 0.0 && p.airspeed_mps <= 400.0, "airspeed_mps",
-               "must be within (0, 400] m/s");
-  p.altitude_m = params.get<double>("altitude_m", p.altitude_m);
-  params.check(p.altitude_m >= 0.0 && p.altitude_m <= 20000.0, "altitude_m",
-               "must be within [0, 20000] metres (the ISA model's range)");
-  p.heading_deg = params.get<double>("heading_deg", p.heading_deg);
-  p.hose_exit_xyz_m = params.get<Eigen::Vector3d>("hose_exit_xyz_m", p.hose_exit_xyz_m);
-  p.body_material = params.get<std::string>("body_material", p.body_material);
-  require_material(params, "body_material", p.body_material, scenario);
-  p.mesh = params.get<bool>("mesh", p.mesh);
-  params.reject_unknown_keys();
-  out["airspeed_mps"] = number_node(p.airspeed_mps);
-  out["altitude_m"] = number_node(p.altitude_m);
-  out["heading_deg"] = number_node(p.heading_deg);
-  out["hose_exit_xyz_m"] = vector_node(p.hose_exit_xyz_m);
-  out["body_material"] = p.body_material;
-  out["mesh"] = p.mesh;
-  return out;
+void visit_params(ParamVisitor& v, TankerParams& p) {
+  v.number("airspeed_mps", p.airspeed_mps, "m/s", "true airspeed (RflySimAAR default)")
+      .within(0, 400, true, false);
+  v.number("altitude_m", p.altitude_m, "m",
+           "pressure altitude for the ISA air and the Dryden scales")
+      .within(0, 20000);
+  v.number("heading_deg", p.heading_deg, "deg",
+           "compass heading of the flight path (0 north = world +y, 90 east = world +x)");
+  v.vector3("hose_exit_xyz_m", p.hose_exit_xyz_m, "m",
+            "the drogue-hose unit's exit, tanker body frame (x forward, y left, z up)");
+  v.material("body_material", p.body_material, "material of the tanker mesh");
+  v.flag("mesh", p.mesh, "false: the tanker is invisible to the sensors");
 }
+
+namespace {
 
 // A generic high-wing tanker, authored from primitives in the body frame (x forward, z up):
 // fuselage 40 m x 4 m, wing span 44 m, tailplane and fin, a drogue-hose unit fairing under the
@@ -58,7 +50,7 @@ TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
 }
 
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
-  const TankerParams p = tanker_params(entity.params);
+  const TankerParams& p = entity.params.get<TankerParams>();
   const double yaw = deg_to_rad(90.0 - p.heading_deg);
   auto air = std::make_shared<AirMass>();
   air->air = isa_air(p.altitude_m);
@@ -92,22 +84,11 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
 }  // namespace
 
-TankerParams tanker_params(const YAML::Node& n) {
-  TankerParams p;
-  p.airspeed_mps = n["airspeed_mps"].as<double>();
-  p.altitude_m = n["altitude_m"].as<double>();
-  p.heading_deg = n["heading_deg"].as<double>();
-  for (int i = 0; i < 3; ++i) p.hose_exit_xyz_m(i) = n["hose_exit_xyz_m"][i].as<double>();
-  p.body_material = n["body_material"].as<std::string>();
-  p.mesh = n["mesh"].as<bool>();
-  return p;
-}
-
 ModelType tanker_model_type() {
   ModelType type;
   type.name = "tanker";
   type.description = "tanker in straight, level flight: hose exit, ISA air, Dryden turbulence";
-  type.resolve_params = resolve;
+  declare_params<TankerParams>(type);
   type.build = build;
   return type;
 }

@@ -26,8 +26,8 @@ struct TankerParams {
   bool mesh = true;                       ///< false: the tanker is invisible to the sensors
 };
 
-/// Reads resolved params (as produced by the model type's resolver).
-TankerParams tanker_params(const YAML::Node& params);
+/// Every key of the model's `params:` with unit, default, bounds and doc (engine/params.h).
+void visit_params(ParamVisitor& v, TankerParams& p);
 
 /// What a tanker tells the hose: published as World port "ENTITY".
 struct TankerPort {

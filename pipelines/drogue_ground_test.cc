@@ -22,71 +22,64 @@ namespace {
 
 constexpr double kInch = 0.0254;
 
-YAML::Node resolve_guidance(const ConfigNode& n, GroundTestGuidanceParams& g) {
-  n.expect_map();
-  YAML::Node out(YAML::NodeType::Map);
-  const std::string mode =
-      n.has("mode") ? parse_choice(n.child("mode"), {"non_tracking", "tracking"}) : "non_tracking";
+void visit_guidance(ParamVisitor& v, GroundTestGuidanceParams& g) {
+  std::string mode = g.tracking ? "tracking" : "non_tracking";
+  v.choice("mode", mode, {"non_tracking", "tracking"},
+           "non_tracking: each frame stands alone (Sec. 3.4); tracking: predict + smooth");
   g.tracking = mode == "tracking";
-  out["mode"] = mode;
-  positive_param(n, "trail_distance_m", g.trail_distance_m, out);
-  positive_param(n, "precontact_distance_m", g.precontact_distance_m, out);
-  positive_param(n, "cruise_speed_mps", g.cruise_speed_mps, out);
-  positive_param(n, "braking_mps2", g.braking_mps2, out);
-  positive_param(n, "station_tolerance_m", g.station_tolerance_m, out);
-  g.settle_s = n.get<double>("settle_s", g.settle_s);
-  n.check(g.settle_s >= 0.0, "settle_s", "must be >= 0 seconds");
-  out["settle_s"] = number_node(g.settle_s);
-  positive_param(n, "closure_speed_mps", g.closure_speed_mps, out);
-  positive_param(n, "distance_threshold_m", g.distance_threshold_m, out);
-  positive_param(n, "hold_speed_mps", g.hold_speed_mps, out);
-  positive_param(n, "hold_ahead_m", g.hold_ahead_m, out);
-  positive_param(n, "smoothing_time_s", g.smoothing_time_s, out);
-  n.check(g.precontact_distance_m < g.trail_distance_m, "precontact_distance_m",
-          "must be less than trail_distance_m");
-  n.check(g.distance_threshold_m < g.precontact_distance_m, "distance_threshold_m",
-          "must be less than precontact_distance_m");
-  n.reject_unknown_keys();
-  return out;
+  v.number("trail_distance_m", g.trail_distance_m, "m", "Trail: 70 ft from the drogue").above(0);
+  v.number("precontact_distance_m", g.precontact_distance_m, "m",
+           "Pre-contact: 20 ft behind the drogue")
+      .above(0);
+  v.number("cruise_speed_mps", g.cruise_speed_mps, "m/s", "speed toward Trail and Pre-contact")
+      .above(0);
+  v.number("braking_mps2", g.braking_mps2, "m/s^2", "planned deceleration into a station").above(0);
+  v.number("station_tolerance_m", g.station_tolerance_m, "m", "\"at the station\" band").above(0);
+  v.number("settle_s", g.settle_s, "s", "time held at each station before moving on").at_least(0);
+  v.number("closure_speed_mps", g.closure_speed_mps, "m/s", "closure rate (1.5 ft/s)").above(0);
+  v.number("distance_threshold_m", g.distance_threshold_m, "m",
+           "Sec. 3.4 line 1: perception stops below it")
+      .above(0);
+  v.number("hold_speed_mps", g.hold_speed_mps, "m/s", "reduced speed after capture").above(0);
+  v.number("hold_ahead_m", g.hold_ahead_m, "m", "Hold: 10 ft past the average drogue location")
+      .above(0);
+  v.number("smoothing_time_s", g.smoothing_time_s, "s",
+           "tracking mode: alpha-beta filter time constant")
+      .above(0);
+  v.require(g.precontact_distance_m < g.trail_distance_m, "precontact_distance_m",
+            "must be less than trail_distance_m");
+  v.require(g.distance_threshold_m < g.precontact_distance_m, "distance_threshold_m",
+            "must be less than precontact_distance_m");
 }
 
-YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
-  YAML::Node out(YAML::NodeType::Map);
-  const std::string sensor = item.require<std::string>("sensor");
-  const auto it = std::find_if(scenario.sensors.begin(), scenario.sensors.end(),
-                               [&](const SensorSpec& s) { return s.name == sensor; });
-  if (it == scenario.sensors.end() || it->type != "flash_lidar")
-    item.child("sensor").fail("no flash_lidar sensor named '" + sensor + "'");
-  out["sensor"] = sensor;
-  out["robot"] = require_entity(item, "robot", {"ground_robot"}, scenario);
-  const std::string drogue =
-      require_entity(item, "drogue", {"mock_drogue", "ma3_drogue"}, scenario);
-  out["drogue"] = drogue;
-  DrogueGroundTestParams p;
-  out["perception"] = resolve_drogue_perception(item.child_or_null("perception"), p.perception);
-  out["guidance"] = resolve_guidance(item.child_or_null("guidance"), p.guidance);
-  const ConfigNode c = item.child_or_null("catch");
-  c.expect_map();
+}  // namespace
+
+void visit_params(ParamVisitor& v, DrogueGroundTestParams& p) {
+  v.sensor("sensor", p.sensor, {"lidar_frame"}, "the flash LiDAR whose frames are used");
+  v.entity("robot", p.robot, {"ground_robot"}, "the ground robot that carries the sensor");
+  v.entity("drogue", p.drogue, {"mock_drogue", "ma3_drogue"}, "the drogue to catch");
+  v.group("perception", "the Sec. 3.4 drogue-centre estimator",
+          [&] { visit_params(v, p.perception); });
+  v.group("guidance", "the Sec. 3.5 guidance", [&] { visit_guidance(v, p.guidance); });
   // Sec. 3.6: R_c is 4 in inside the canopy ring.
-  const double outer_radius =
-      0.5 * scenario.find_entity(drogue)->params["outer_diameter_m"].as<double>();
-  p.catch_criteria.capture_radius_m = outer_radius - 4 * kInch;
-  YAML::Node catch_out(YAML::NodeType::Map);
-  positive_param(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
-  positive_param(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
-  c.reject_unknown_keys();
-  out["catch"] = catch_out;
-  p.end_after_hold_s = item.get<double>("end_after_hold_s", p.end_after_hold_s);
-  item.check(p.end_after_hold_s >= 0.0, "end_after_hold_s", "must be >= 0 seconds");
-  out["end_after_hold_s"] = number_node(p.end_after_hold_s);
-  return out;
+  if (v.parsing()) {
+    p.catch_criteria.capture_radius_m =
+        0.5 * drogue_outer_diameter_m(*v.scenario()->find_entity(p.drogue)) - 4 * kInch;
+  }
+  v.group("catch", "the AARD catch criteria (Sec. 3.6)",
+          [&] { visit_params(v, p.catch_criteria); });
+  v.number("end_after_hold_s", p.end_after_hold_s, "s",
+           "the run ends this long after the robot stops at Hold")
+      .at_least(0);
 }
+
+namespace {
 
 class DrogueGroundTest final : public SimPipeline {
  public:
   DrogueGroundTest(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
-        p_(drogue_ground_test_from_yaml(spec.params)),
+        p_(spec.params.get<DrogueGroundTestParams>()),
         guidance_(p_.guidance),
         judge_(p_.catch_criteria),
         overlay_(runtime.scenario.record.overlay) {
@@ -200,37 +193,12 @@ class DrogueGroundTest final : public SimPipeline {
 
 }  // namespace
 
-DrogueGroundTestParams drogue_ground_test_from_yaml(const YAML::Node& n) {
-  DrogueGroundTestParams p;
-  p.sensor = n["sensor"].as<std::string>();
-  p.robot = n["robot"].as<std::string>();
-  p.drogue = n["drogue"].as<std::string>();
-  p.perception = drogue_perception_from_yaml(n["perception"]);
-  const YAML::Node g = n["guidance"];
-  p.guidance.tracking = g["mode"].as<std::string>() == "tracking";
-  p.guidance.trail_distance_m = g["trail_distance_m"].as<double>();
-  p.guidance.precontact_distance_m = g["precontact_distance_m"].as<double>();
-  p.guidance.cruise_speed_mps = g["cruise_speed_mps"].as<double>();
-  p.guidance.braking_mps2 = g["braking_mps2"].as<double>();
-  p.guidance.station_tolerance_m = g["station_tolerance_m"].as<double>();
-  p.guidance.settle_s = g["settle_s"].as<double>();
-  p.guidance.closure_speed_mps = g["closure_speed_mps"].as<double>();
-  p.guidance.distance_threshold_m = g["distance_threshold_m"].as<double>();
-  p.guidance.hold_speed_mps = g["hold_speed_mps"].as<double>();
-  p.guidance.hold_ahead_m = g["hold_ahead_m"].as<double>();
-  p.guidance.smoothing_time_s = g["smoothing_time_s"].as<double>();
-  p.catch_criteria.capture_radius_m = n["catch"]["capture_radius_m"].as<double>();
-  p.catch_criteria.tube_length_m = n["catch"]["tube_length_m"].as<double>();
-  p.end_after_hold_s = n["end_after_hold_s"].as<double>();
-  return p;
-}
-
 void register_drogue_ground_test(Extensions& extensions) {
   ComponentType type;
   type.name = "drogue_ground_test";
   type.description =
       "seed 000 ground test: Sec. 3.4 drogue centre -> Sec. 3.5 guidance -> robot, AARD catch";
-  type.resolve = resolve;
+  declare_params<DrogueGroundTestParams>(type);
   type.create_pipeline = [](const PipelineSpec& spec, World& world, PipelineRuntime& runtime) {
     return std::unique_ptr<SimPipeline>(std::make_unique<DrogueGroundTest>(spec, world, runtime));
   };

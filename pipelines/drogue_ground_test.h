@@ -22,8 +22,8 @@ struct DrogueGroundTestParams {
   double end_after_hold_s = 1.0;  ///< the run ends this long after the robot stops at Hold, s
 };
 
-/// Reads resolved params back (as stored in PipelineSpec::params).
-DrogueGroundTestParams drogue_ground_test_from_yaml(const YAML::Node& params);
+/// Every key of the pipeline item (besides name and type) with unit, default, bounds and doc.
+void visit_params(ParamVisitor& v, DrogueGroundTestParams& p);
 
 /// Registers `type: drogue_ground_test`.
 void register_drogue_ground_test(Extensions& extensions);

@@ -90,11 +90,19 @@ nlohmann::json HoseTrailMonitor::metrics() const {
 
 namespace {
 
+struct HoseTrailParams {
+  std::string hose;  ///< the hose_drogue entity
+};
+
+void visit_params(ParamVisitor& v, HoseTrailParams& p) {
+  v.entity("hose", p.hose, {"hose_drogue"}, "the hose and drogue to monitor");
+}
+
 class HoseTrailPipeline final : public SimPipeline {
  public:
   HoseTrailPipeline(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
-        monitor_(world, spec.params["hose"].as<std::string>(), runtime.scenario,
+        monitor_(world, spec.params.get<HoseTrailParams>().hose, runtime.scenario,
                  runtime.run_dir + "/hose.csv") {}
   const std::string& name() const override { return name_; }
   void after_step(World& world) override { monitor_.sample(world); }
@@ -115,11 +123,7 @@ void register_hose_trail(Extensions& extensions) {
   ComponentType type;
   type.name = "hose_trail";
   type.description = "hose monitor: hose.csv and the drogue trail, exit tension, drogue motion";
-  type.resolve = [](const ConfigNode& item, const Scenario& scenario) {
-    YAML::Node out(YAML::NodeType::Map);
-    out["hose"] = require_entity(item, "hose", {"hose_drogue"}, scenario);
-    return out;
-  };
+  declare_params<HoseTrailParams>(type);
   type.create_pipeline = [](const PipelineSpec& spec, World& world, PipelineRuntime& runtime) {
     return std::unique_ptr<SimPipeline>(std::make_unique<HoseTrailPipeline>(spec, world, runtime));
   };

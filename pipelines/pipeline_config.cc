@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/scenario_loader.h"
-#include "engine/scenario_writer.h"
+#include "models/hose_drogue.h"
+#include "models/ma3_drogue.h"
+#include "models/mock_drogue.h"
 
 namespace vtr {
 namespace {
@@ -23,72 +24,46 @@ CircleFitMethod method_from_name(const std::string& name) {
 
 }  // namespace
 
-// Reads `key` (default `value`) from `node`, checks it is > 0 and stores it in `out`.
-void positive_param(const ConfigNode& node, const char* key, double& value, YAML::Node& out) {
-  value = node.get<double>(key, value);
-  node.check(value > 0.0, key, "must be > 0");
-  out[key] = number_node(value);
+void visit_params(ParamVisitor& v, DrogueCentreParams& p) {
+  std::string method = circle_fit_method_name(p.method);
+  v.choice("method", method, method_names(), "circle fit of Sec. 3.4 line 15");
+  p.method = method_from_name(method);
+  v.number("intensity_floor_counts", p.intensity_floor_counts, "counts",
+           "line 7 threshold: clamp(intensity_at_1m_counts / r^2, floor, cap)")
+      .at_least(0);
+  v.number("intensity_at_1m_counts", p.intensity_at_1m_counts, "counts m^2",
+           "range-dependent threshold c / r^2; 0 = the constant floor")
+      .at_least(0);
+  v.number("intensity_cap_counts", p.intensity_cap_counts, "counts",
+           "the threshold never exceeds this (saturation)")
+      .at_least(0);
+  v.integer("min_pixels", p.min_pixels, "px", "fewer pixels: skip the frame (line 13)")
+      .within(3, 1 << 24);
+  v.flag("ransac_centre", p.ransac_centre, "RANSAC on the 2-D circle (Sec. 2.4)");
+  v.number("ransac_centre_tolerance_px", p.ransac_centre_tolerance_px, "px",
+           "inlier distance to the circle")
+      .above(0);
+  v.flag("ransac_range", p.ransac_range, "RANSAC on the ranges before averaging (Sec. 2.4)");
+  v.number("ransac_range_tolerance_m", p.ransac_range_tolerance_m, "m",
+           "inlier distance to the consensus range")
+      .above(0);
+  v.integer("ransac_iterations", p.ransac_iterations, "", "hypotheses per RANSAC stage")
+      .within(1, 1000000);
 }
 
-YAML::Node resolve_drogue_perception(const ConfigNode& n, DrogueCentreParams& p) {
-  n.expect_map();
-  YAML::Node out(YAML::NodeType::Map);
-  p.method = method_from_name(n.has("method") ? parse_choice(n.child("method"), method_names())
-                                              : "taubin_newton");
-  out["method"] = circle_fit_method_name(p.method);
-  for (auto [key, value] : {std::pair{"intensity_floor_counts", &p.intensity_floor_counts},
-                            {"intensity_at_1m_counts", &p.intensity_at_1m_counts},
-                            {"intensity_cap_counts", &p.intensity_cap_counts}}) {
-    *value = n.get<double>(key, *value);
-    n.check(*value >= 0.0, key, "must be >= 0 counts");
-    out[key] = number_node(*value);
-  }
-  const auto min_pixels = n.get<std::int64_t>("min_pixels", p.min_pixels);
-  n.check(min_pixels >= 3 && min_pixels <= 1 << 24, "min_pixels",
-          "must be >= 3 (a circle needs three points)");
-  p.min_pixels = static_cast<int>(min_pixels);
-  out["min_pixels"] = p.min_pixels;
-  p.ransac_centre = n.get<bool>("ransac_centre", p.ransac_centre);
-  out["ransac_centre"] = p.ransac_centre;
-  positive_param(n, "ransac_centre_tolerance_px", p.ransac_centre_tolerance_px, out);
-  p.ransac_range = n.get<bool>("ransac_range", p.ransac_range);
-  out["ransac_range"] = p.ransac_range;
-  positive_param(n, "ransac_range_tolerance_m", p.ransac_range_tolerance_m, out);
-  const auto iterations = n.get<std::int64_t>("ransac_iterations", p.ransac_iterations);
-  n.check(iterations >= 1 && iterations <= 1000000, "ransac_iterations", "must be in [1, 1000000]");
-  p.ransac_iterations = static_cast<int>(iterations);
-  out["ransac_iterations"] = p.ransac_iterations;
-  n.reject_unknown_keys();
-  return out;
+void visit_params(ParamVisitor& v, CatchCriteriaParams& p) {
+  v.number("capture_radius_m", p.capture_radius_m, "m",
+           "R_c (default: the drogue's outer radius - 4 in, Sec. 3.6)")
+      .above(0);
+  v.number("tube_length_m", p.tube_length_m, "m", "tube length ahead of the drogue plane").above(0);
 }
 
-DrogueCentreParams drogue_perception_from_yaml(const YAML::Node& per) {
-  DrogueCentreParams p;
-  p.method = method_from_name(per["method"].as<std::string>());
-  p.intensity_floor_counts = per["intensity_floor_counts"].as<double>();
-  p.intensity_at_1m_counts = per["intensity_at_1m_counts"].as<double>();
-  p.intensity_cap_counts = per["intensity_cap_counts"].as<double>();
-  p.min_pixels = per["min_pixels"].as<int>();
-  p.ransac_centre = per["ransac_centre"].as<bool>();
-  p.ransac_centre_tolerance_px = per["ransac_centre_tolerance_px"].as<double>();
-  p.ransac_range = per["ransac_range"].as<bool>();
-  p.ransac_range_tolerance_m = per["ransac_range_tolerance_m"].as<double>();
-  p.ransac_iterations = per["ransac_iterations"].as<int>();
-  return p;
-}
-
-// The entity `key` names, which must exist and be one of `models`.
-std::string require_entity(const ConfigNode& item, const char* key,
-                           const std::vector<std::string>& models, const Scenario& scenario) {
-  const std::string name = item.require<std::string>(key);
-  const EntitySpec* entity = scenario.find_entity(name);
-  if (entity == nullptr) item.child(key).fail("no entity named '" + name + "' (define it above)");
-  if (std::find(models.begin(), models.end(), entity->model) == models.end()) {
-    std::string list;
-    for (const auto& m : models) list += (list.empty() ? "" : " or ") + m;
-    item.child(key).fail("entity '" + name + "' must be a model: " + list);
-  }
-  return name;
+double drogue_outer_diameter_m(const EntitySpec& drogue) {
+  if (drogue.params.holds<MockDrogueParams>())
+    return drogue.params.get<MockDrogueParams>().outer_diameter_m;
+  if (drogue.params.holds<Ma3DrogueParams>())
+    return drogue.params.get<Ma3DrogueParams>().outer_diameter_m;
+  return drogue.params.get<HoseDrogueParams>().drogue_diameter_m;
 }
 
 double mean_of(const std::vector<double>& v) {

@@ -2,7 +2,6 @@
 // numbers and entity references.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -10,26 +9,21 @@
 #include <string>
 #include <vector>
 
-#include "engine/config_node.h"
+#include "engine/params.h"
 #include "engine/scenario.h"
 #include "perception/drogue_centre.h"
+#include "pipelines/catch_criteria.h"
 
 namespace vtr {
 
-/// Reads `key` (default: the value already in `value`) from `node`, checks it is > 0, stores it
-/// in `value` and in `out[key]`.
-void positive_param(const ConfigNode& node, const char* key, double& value, YAML::Node& out);
+/// The Sec. 3.4 estimator settings of a `perception:` mapping (seed 000).
+void visit_params(ParamVisitor& v, DrogueCentreParams& p);
 
-/// Validates a `perception:` mapping (seed 000 Sec. 3.4 estimator) into `params`; returns it
-/// resolved.
-YAML::Node resolve_drogue_perception(const ConfigNode& node, DrogueCentreParams& params);
+/// The AARD catch criteria of a `catch:` mapping (seed 000 Sec. 3.6).
+void visit_params(ParamVisitor& v, CatchCriteriaParams& p);
 
-/// Reads a resolved `perception:` mapping back.
-DrogueCentreParams drogue_perception_from_yaml(const YAML::Node& node);
-
-/// The entity that `key` of `item` names; fails unless it exists (above) and is one of `models`.
-std::string require_entity(const ConfigNode& item, const char* key,
-                           const std::vector<std::string>& models, const Scenario& scenario);
+/// Outer diameter of a mock_drogue, ma3_drogue or hose_drogue entity, metres.
+double drogue_outer_diameter_m(const EntitySpec& drogue);
 
 /// Mean of a sample; 0 for an empty one.
 double mean_of(const std::vector<double>& values);

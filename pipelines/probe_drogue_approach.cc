@@ -33,80 +33,57 @@ struct ApproachParams {
   double end_after_contact_s = 2.0;
 };
 
-// Every guidance setting: (key, member).
-std::vector<std::pair<const char*, double ProbeDrogueGuidanceParams::*>> guidance_keys() {
-  using G = ProbeDrogueGuidanceParams;
-  return {{"precontact_distance_m", &G::precontact_distance_m},
-          {"station_tolerance_m", &G::station_tolerance_m},
-          {"closure_speed_mps", &G::closure_speed_mps},
-          {"approach_speed_mps", &G::approach_speed_mps},
-          {"along_gain_per_s", &G::along_gain_per_s},
-          {"cross_gain_per_s", &G::cross_gain_per_s},
-          {"max_cross_speed_mps", &G::max_cross_speed_mps},
-          {"push_in_s", &G::push_in_s},
-          {"smoothing_time_s", &G::smoothing_time_s}};
+void visit_guidance(ParamVisitor& v, ProbeDrogueGuidanceParams& g) {
+  v.number("precontact_distance_m", g.precontact_distance_m, "m",
+           "pre-contact station behind the drogue (12 ft)")
+      .above(0);
+  v.number("station_tolerance_m", g.station_tolerance_m, "m",
+           "at station: along and cross errors below this")
+      .above(0);
+  v.number("closure_speed_mps", g.closure_speed_mps, "m/s", "closure rate relative to the drogue")
+      .above(0);
+  v.number("approach_speed_mps", g.approach_speed_mps, "m/s",
+           "along-track speed limit before closure")
+      .above(0);
+  v.number("along_gain_per_s", g.along_gain_per_s, "1/s", "along-track position gain").above(0);
+  v.number("cross_gain_per_s", g.cross_gain_per_s, "1/s", "lateral / vertical position gain")
+      .above(0);
+  v.number("max_cross_speed_mps", g.max_cross_speed_mps, "m/s", "lateral / vertical speed limit")
+      .above(0);
+  v.number("push_in_s", g.push_in_s, "s", "keep closing this long after contact").above(0);
+  v.number("smoothing_time_s", g.smoothing_time_s, "s",
+           "alpha-beta time constant of the drogue estimate")
+      .above(0);
+  v.number("settle_s", g.settle_s, "s", "time at station before closure").at_least(0);
+  v.number("lead_time_s", g.lead_time_s, "s",
+           "aim across the track where the drogue will be this long ahead")
+      .at_least(0);
 }
 
-YAML::Node resolve(const ConfigNode& item, const Scenario& scenario) {
-  YAML::Node out(YAML::NodeType::Map);
-  const std::string sensor = item.require<std::string>("sensor");
-  const auto it = std::find_if(scenario.sensors.begin(), scenario.sensors.end(),
-                               [&](const SensorSpec& s) { return s.name == sensor; });
-  if (it == scenario.sensors.end() || it->type != "flash_lidar")
-    item.child("sensor").fail("no flash_lidar sensor named '" + sensor + "'");
-  out["sensor"] = sensor;
-  out["receiver"] = require_entity(item, "receiver", {"receiver_aircraft"}, scenario);
-  const std::string drogue = require_entity(item, "drogue", {"hose_drogue"}, scenario);
-  out["drogue"] = drogue;
-  ApproachParams p;
-  out["perception"] = resolve_drogue_perception(item.child_or_null("perception"), p.perception);
-  const ConfigNode g = item.child_or_null("guidance");
-  g.expect_map();
-  YAML::Node guidance(YAML::NodeType::Map);
-  for (auto [key, member] : guidance_keys()) positive_param(g, key, p.guidance.*member, guidance);
-  for (auto [key, member] : {std::pair{"settle_s", &ProbeDrogueGuidanceParams::settle_s},
-                             {"lead_time_s", &ProbeDrogueGuidanceParams::lead_time_s}}) {
-    p.guidance.*member = g.get<double>(key, p.guidance.*member);
-    g.check(p.guidance.*member >= 0.0, key, "must be >= 0 seconds");
-    guidance[key] = number_node(p.guidance.*member);
+void visit_params(ParamVisitor& v, ApproachParams& p) {
+  v.sensor("sensor", p.sensor, {"lidar_frame"}, "the flash LiDAR whose frames are used");
+  v.entity("receiver", p.receiver, {"receiver_aircraft"}, "the receiver that flies the probe");
+  v.entity("drogue", p.drogue, {"hose_drogue"}, "the hose and drogue to engage");
+  v.group("perception", "the seed 000 Sec. 3.4 drogue-centre estimator",
+          [&] { visit_params(v, p.perception); });
+  v.group("guidance", "the probe-and-drogue approach guidance",
+          [&] { visit_guidance(v, p.guidance); });
+  if (v.parsing()) {
+    p.catch_criteria.capture_radius_m =
+        0.5 * drogue_outer_diameter_m(*v.scenario()->find_entity(p.drogue)) - 4 * kInch;
   }
-  g.reject_unknown_keys();
-  out["guidance"] = guidance;
-  const ConfigNode c = item.child_or_null("catch");
-  c.expect_map();
-  p.catch_criteria.capture_radius_m =
-      0.5 * scenario.find_entity(drogue)->params["drogue_diameter_m"].as<double>() - 4 * kInch;
-  YAML::Node catch_out(YAML::NodeType::Map);
-  positive_param(c, "capture_radius_m", p.catch_criteria.capture_radius_m, catch_out);
-  positive_param(c, "tube_length_m", p.catch_criteria.tube_length_m, catch_out);
-  c.reject_unknown_keys();
-  out["catch"] = catch_out;
-  p.end_after_contact_s = item.get<double>("end_after_contact_s", p.end_after_contact_s);
-  item.check(p.end_after_contact_s >= 0.0, "end_after_contact_s", "must be >= 0 seconds");
-  out["end_after_contact_s"] = number_node(p.end_after_contact_s);
-  return out;
-}
-
-ApproachParams params_from_yaml(const YAML::Node& n) {
-  ApproachParams p;
-  p.sensor = n["sensor"].as<std::string>();
-  p.receiver = n["receiver"].as<std::string>();
-  p.drogue = n["drogue"].as<std::string>();
-  p.perception = drogue_perception_from_yaml(n["perception"]);
-  for (auto [key, member] : guidance_keys()) p.guidance.*member = n["guidance"][key].as<double>();
-  p.guidance.settle_s = n["guidance"]["settle_s"].as<double>();
-  p.guidance.lead_time_s = n["guidance"]["lead_time_s"].as<double>();
-  p.catch_criteria.capture_radius_m = n["catch"]["capture_radius_m"].as<double>();
-  p.catch_criteria.tube_length_m = n["catch"]["tube_length_m"].as<double>();
-  p.end_after_contact_s = n["end_after_contact_s"].as<double>();
-  return p;
+  v.group("catch", "the AARD catch criteria (seed 000 Sec. 3.6)",
+          [&] { visit_params(v, p.catch_criteria); });
+  v.number("end_after_contact_s", p.end_after_contact_s, "s",
+           "the run ends this long after contact")
+      .at_least(0);
 }
 
 class ProbeDrogueApproach final : public SimPipeline {
  public:
   ProbeDrogueApproach(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
-        p_(params_from_yaml(spec.params)),
+        p_(spec.params.get<ApproachParams>()),
         guidance_(p_.guidance),
         judge_(p_.catch_criteria),
         monitor_(world, p_.drogue, runtime.scenario, runtime.run_dir + "/hose.csv"),
@@ -230,7 +207,7 @@ void register_probe_drogue_approach(Extensions& extensions) {
   type.name = "probe_drogue_approach";
   type.description =
       "airborne probe and drogue: nose LiDAR -> Sec. 3.4 estimator -> guidance -> receiver";
-  type.resolve = resolve;
+  declare_params<ApproachParams>(type);
   type.create_pipeline = [](const PipelineSpec& spec, World& world, PipelineRuntime& runtime) {
     return std::unique_ptr<SimPipeline>(
         std::make_unique<ProbeDrogueApproach>(spec, world, runtime));

@@ -1,13 +1,12 @@
-// Parameters of the virtual flash LiDAR, their presets (seeds 000 and 002) and YAML resolution.
+// Parameters of the virtual flash LiDAR and their presets (seeds 000 and 002), declared once in
+// visit_params (engine/params.h).
 #pragma once
-
-#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
-#include "engine/config_node.h"
-#include "engine/scenario.h"
+#include "engine/params.h"
 
 namespace vtr {
 
@@ -70,14 +69,8 @@ std::vector<std::string> flash_lidar_preset_names();
 /// Defaults of a preset. Precondition: the name is one of flash_lidar_preset_names().
 FlashLidarParams flash_lidar_preset(const std::string& name);
 
-/// Validates a `type: flash_lidar` sensor item (all keys, with the preset's defaults) against the
-/// scenario so far; throws InputError.
-FlashLidarParams parse_flash_lidar(const ConfigNode& item, const Scenario& scenario);
-
-/// The resolved params as YAML (every key except name and type).
-YAML::Node flash_lidar_to_yaml(const FlashLidarParams& params);
-
-/// Reads resolved params back (as stored in SensorSpec::params).
-FlashLidarParams flash_lidar_from_yaml(const YAML::Node& params);
+/// Every key of a `type: flash_lidar` sensor item (besides name and type), with unit, default,
+/// bounds and doc. Parsing starts from flash_lidar_preset(preset), so the preset sets the defaults.
+void visit_params(ParamVisitor& v, FlashLidarParams& p);
 
 }  // namespace vtr

@@ -23,7 +23,7 @@ std::string frame_stem(std::uint64_t seq) {
 FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
                                    SensorRuntime& runtime)
     : name_(spec.name),
-      params_(flash_lidar_from_yaml(spec.params)),
+      params_(spec.params.get<FlashLidarParams>()),
       geometry_(make_flash_lidar_geometry(params_)),
       runtime_(runtime),
       renderer_(runtime.renderer()),
@@ -132,7 +132,7 @@ void FlashLidarSensor::write_meta() const {
         {"optical_frame", "x right, y down, z forward; rpy 0 looks along the body +x"}}},
       {"pixel_model", "pinhole (seed 000 Eq. 1-2): pixel centres uniform in the image plane"},
       {"units", {{"range", "m"}, {"intensity", "12-bit counts"}, {"no_return", "NaN"}}},
-      {"params", yaml_to_json(flash_lidar_to_yaml(params_))}};
+      {"params", yaml_to_json(emit_params(params_))}};
   write_file_atomic(frame_dir_ + "/meta.json", meta.dump(2) + "\n");
 }
 
@@ -144,9 +144,8 @@ void register_flash_lidar(Extensions& extensions) {
   ComponentType type;
   type.name = "flash_lidar";
   type.description = "3-D flash LiDAR (seed 000 ASC 128x128, seed 002 Peregrine 32x128)";
-  type.resolve = [](const ConfigNode& item, const Scenario& scenario) {
-    return flash_lidar_to_yaml(parse_flash_lidar(item, scenario));
-  };
+  declare_params<FlashLidarParams>(type);
+  type.outputs = {"lidar_frame"};
   type.create_sensor = [](const SensorSpec& spec, const World& world, SensorRuntime& runtime) {
     return std::make_unique<FlashLidarSensor>(spec, world, runtime);
   };

@@ -74,7 +74,7 @@ TEST(Airborne, HoseWithoutATankerIsRejectedAtItsKey) {
   EXPECT_EQ(code, 2) << out;
   EXPECT_NE(out.find("bad.yaml:5:"), std::string::npos) << out;
   EXPECT_NE(out.find("entities.hose.params.tanker"), std::string::npos) << out;
-  EXPECT_NE(out.find("no tanker entity named 'tanekr'"), std::string::npos) << out;
+  EXPECT_NE(out.find("unknown entity 'tanekr' (define it above)"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 TEST(ConferenceRoom, DefaultsAreNinetyByFortyFourFeet) {
   const Scenario s =
       test::load_text("name: r\nentities:\n  - name: room\n    model: conference_room\n");
-  const YAML::Node& p = s.entities[0].params;
+  const YAML::Node& p = s.entities[0].params.yaml();
   EXPECT_NEAR(p["length_m"].as<double>(), 90 * 0.3048, 1e-9);
   EXPECT_NEAR(p["width_m"].as<double>(), 44 * 0.3048, 1e-9);
 }

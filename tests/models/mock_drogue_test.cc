@@ -28,7 +28,7 @@ entities:
 TEST(MockDrogue, DefaultsAreTheSeed000MockUp) {
   const Scenario s =
       test::load_text("name: d\nentities:\n  - name: drogue\n    model: mock_drogue\n");
-  EXPECT_NEAR(s.entities[0].params["outer_diameter_m"].as<double>(), 27 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.entities[0].params.yaml()["outer_diameter_m"].as<double>(), 27 * 0.0254, 1e-12);
   const std::string m = test::load_error(
       "name: d\nentities:\n  - name: drogue\n    model: mock_drogue\n    params: "
       "{inner_ring_diameter_m: 0.7}\n");

@@ -40,9 +40,12 @@ void expect_error(const std::string& yaml, const std::string& where, const std::
 TEST(DrogueGroundTestValidation, AValidPipelineResolvesEveryDefault) {
   const Scenario s = test::load_text(scenario(""));
   ASSERT_EQ(s.pipelines.size(), 1u);
-  EXPECT_EQ(s.pipelines[0].params["perception"]["method"].as<std::string>(), "taubin_newton");
-  EXPECT_NEAR(s.pipelines[0].params["catch"]["capture_radius_m"].as<double>(), 0.2413, 1e-12);
-  EXPECT_NEAR(s.pipelines[0].params["guidance"]["closure_speed_mps"].as<double>(), 0.4572, 1e-12);
+  EXPECT_EQ(s.pipelines[0].params.yaml()["perception"]["method"].as<std::string>(),
+            "taubin_newton");
+  EXPECT_NEAR(s.pipelines[0].params.yaml()["catch"]["capture_radius_m"].as<double>(), 0.2413,
+              1e-12);
+  EXPECT_NEAR(s.pipelines[0].params.yaml()["guidance"]["closure_speed_mps"].as<double>(), 0.4572,
+              1e-12);
 }
 
 TEST(DrogueGroundTestValidation, UnknownMethodNamesTheKeyAndSuggests) {

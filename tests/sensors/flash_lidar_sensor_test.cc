@@ -40,7 +40,7 @@ sensors:
 
 TEST(FlashLidarSensor, PresetDefaultsAndOverridesResolve) {
   const Scenario s = test::load_text(kPlateScenario);
-  const YAML::Node& p = s.sensors.at(0).params;
+  const YAML::Node& p = s.sensors.at(0).params.yaml();
   EXPECT_EQ(p["resolution"][0].as<int>(), 128);
   EXPECT_EQ(p["resolution"][1].as<int>(), 32);
   EXPECT_DOUBLE_EQ(p["fov_deg"][0].as<double>(), 15.0);
@@ -51,8 +51,8 @@ TEST(FlashLidarSensor, PresetDefaultsAndOverridesResolve) {
   ScenarioOverrides o;
   o.set = {"sensors.lidar.fov_deg=9", "sensors.lidar.noise.range_sigma_m=0.2"};
   const Scenario t = test::load_text(kPlateScenario, o);
-  EXPECT_DOUBLE_EQ(t.sensors[0].params["fov_deg"][0].as<double>(), 9.0);
-  EXPECT_DOUBLE_EQ(t.sensors[0].params["noise"]["range_sigma_m"].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(t.sensors[0].params.yaml()["fov_deg"][0].as<double>(), 9.0);
+  EXPECT_DOUBLE_EQ(t.sensors[0].params.yaml()["noise"]["range_sigma_m"].as<double>(), 0.2);
   o.set = {"sensors.lidar.rate_hz=30"};
   EXPECT_NE(test::load_error(kPlateScenario, o).find("rate_hz: must divide the physics rate"),
             std::string::npos);
