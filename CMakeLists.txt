@@ -38,7 +38,8 @@ find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 
 include(cmake/VtrTargets.cmake)
 
-add_subdirectory(sensors)      # vtr_frames (header-only flight types) + vtr_sensors
+add_subdirectory(interfaces)   # flight-side plain types and codecs
+add_subdirectory(sensors)
 add_subdirectory(perception)   # flight code
 add_subdirectory(controllers)  # flight code
 add_subdirectory(engine)
@@ -55,4 +56,4 @@ if(VTR_BUILD_BENCH)
 endif()
 
 # The flight-code dependency rule of DESIGN.md: fail the configure step if it is ever broken.
-vtr_check_flight_code_dependencies(vtr_perception vtr_controllers)
+vtr_check_flight_code_dependencies(vtr_interfaces vtr_perception vtr_controllers)

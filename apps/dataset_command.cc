@@ -1,7 +1,10 @@
 #include "apps/dataset_command.h"
 
+#include "engine/sensor_outputs.h"
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -58,9 +61,14 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   base_overrides.seed = c.seed;
   const Scenario base = load_named_scenario(c.scenario, base_overrides, extensions);
   std::string sensor = c.sensor;
+  // A dataset needs flash-LiDAR frames and their truth.
+  const auto publishes = [](const SensorSpec& s, const char* kind) {
+    return std::find(s.outputs.begin(), s.outputs.end(), kind) != s.outputs.end();
+  };
   const SensorSpec* sensor_spec = nullptr;
   for (const SensorSpec& s : base.sensors)
-    if (s.type == "flash_lidar" && (sensor.empty() || s.name == sensor)) {
+    if (publishes(s, OutputKind<FlashLidarFrame>::name) &&
+        publishes(s, OutputKind<FlashLidarTruth>::name) && (sensor.empty() || s.name == sensor)) {
       sensor_spec = &s;
       break;
     }
@@ -86,7 +94,7 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   info.scenario_file = c.scenario.empty() ? "(default scenario)" : c.scenario;
   info.seed = base.seed;
   info.sensor = {{"sensor", sensor},
-                 {"type", "flash_lidar"},
+                 {"type", sensor_spec->type},
                  {"params", yaml_to_json(sensor_spec->params.yaml())}};
   for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
   writer->begin(info);

@@ -5,9 +5,7 @@
 #include "engine/did_you_mean.h"
 #include "engine/shipped_scenarios.h"
 #include "models/builtin_models.h"
-#include "pipelines/drogue_ground_test.h"
-#include "pipelines/hose_trail_monitor.h"
-#include "pipelines/probe_drogue_approach.h"
+#include "pipelines/builtin_pipelines.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr {
@@ -16,9 +14,7 @@ Extensions builtin_extensions() {
   Extensions extensions;
   register_builtin_models(extensions);
   register_builtin_sensors(extensions);
-  register_drogue_ground_test(extensions);
-  register_hose_trail(extensions);
-  register_probe_drogue_approach(extensions);
+  register_builtin_pipelines(extensions);
   return extensions;
 }
 

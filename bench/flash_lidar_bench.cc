@@ -21,14 +21,15 @@ void BM_LidarNoiseStage(benchmark::State& state) {
   vtr::FlashLidarParams params = vtr::flash_lidar_preset("asc_128");
   const vtr::FlashLidarGeometry geometry = vtr::make_flash_lidar_geometry(params);
   vtr::FlashLidarFrame frame;
-  vtr::init_lidar_frame(params, geometry, frame);
+  vtr::FlashLidarTruth truth;
+  vtr::init_lidar_frame(params, geometry, frame, truth);
   vtr::RandomStream defects_stream(1, "defects"), rng(1, "noise");
   const vtr::LidarDefectMaps defects =
       vtr::draw_lidar_defects(frame.size(), params.noise, defects_stream);
   std::vector<float> amplitude(frame.size(), 500.f);
-  std::fill(frame.ideal_range_m.begin(), frame.ideal_range_m.end(), 10.f);
+  std::fill(truth.ideal_range_m.begin(), truth.ideal_range_m.end(), 10.f);
   for (auto _ : state) {
-    vtr::lidar_detection_stage(amplitude, params, defects, rng, frame);
+    vtr::lidar_detection_stage(amplitude, params, defects, rng, truth, frame);
     benchmark::DoNotOptimize(frame.range_m.data());
   }
   state.counters["px_per_s"] = benchmark::Counter(
@@ -71,7 +72,8 @@ void BM_LidarFrame(benchmark::State& state, const BenchView* view_case,
   const Eigen::Isometry3d X_WC = vtr::bench::bench_camera_pose();
   vtr::IdealRangeImage image;
   vtr::FlashLidarFrame frame;
-  vtr::init_lidar_frame(params, geometry, frame);
+  vtr::FlashLidarTruth truth;
+  vtr::init_lidar_frame(params, geometry, frame, truth);
   vtr::RandomStream defects_stream(1, "defects"), rng(1, "noise");
   const vtr::LidarDefectMaps defects =
       vtr::draw_lidar_defects(frame.size(), params.noise, defects_stream);
@@ -84,9 +86,9 @@ void BM_LidarFrame(benchmark::State& state, const BenchView* view_case,
     const Clock::time_point start = Clock::now();
     renderer->render(camera, X_WC, image);
     const Clock::time_point rendered = Clock::now();
-    vtr::lidar_ideal_stage(image, geometry, params, materials, 0.0, amplitude, frame);
+    vtr::lidar_ideal_stage(image, geometry, params, materials, 0.0, amplitude, truth);
     const Clock::time_point ideal = Clock::now();
-    vtr::lidar_detection_stage(amplitude, params, defects, rng, frame);
+    vtr::lidar_detection_stage(amplitude, params, defects, rng, truth, frame);
     const Clock::time_point detected = Clock::now();
     frame.sequence = sequence++;
     benchmark::DoNotOptimize(frame.range_m.data());

@@ -8,7 +8,7 @@
 #include "engine/spawn.h"
 #include "engine/world.h"
 #include "models/builtin_models.h"
-#include "pipelines/drogue_ground_test.h"
+#include "pipelines/builtin_pipelines.h"
 #include "sensors/builtin_sensors.h"
 
 namespace {
@@ -38,7 +38,7 @@ void BM_PhysicsStep(benchmark::State& state, const char* scenario_name) {
   vtr::Extensions extensions;
   vtr::register_builtin_models(extensions);
   vtr::register_builtin_sensors(extensions);
-  vtr::register_drogue_ground_test(extensions);
+  vtr::register_builtin_pipelines(extensions);
   const vtr::Scenario scenario = load_shipped(scenario_name, extensions);
   time_world_steps(state, scenario, extensions);
 }

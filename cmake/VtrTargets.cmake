@@ -44,7 +44,7 @@ function(vtr_check_flight_code_dependencies)
     foreach(dep ${reached})
       if(dep MATCHES "${forbidden_regex}")
         message(FATAL_ERROR "Dependency rule broken (DESIGN.md): flight-code target '${target}' links '${dep}'. "
-                            "perception/ and controllers/ may use only Eigen, OpenCV, a point-cloud library and vtr_frames.")
+                            "perception/ and controllers/ may use only Eigen, OpenCV, a point-cloud library and vtr_interfaces.")
       endif()
     endforeach()
   endforeach()

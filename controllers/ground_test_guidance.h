@@ -7,7 +7,7 @@
 #include <string>
 
 #include "controllers/pid.h"
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
 
 namespace vtr {
 

@@ -68,18 +68,25 @@ nlohmann::json world_metrics(const World& world) {
 class SensorSet {
  public:
   SensorSet(const Scenario& scenario, const Extensions& extensions, const World& world,
-            const std::string& run_dir)
-      : runtime_{scenario, run_dir, {}, {}, {}} {
+            const RunOptions& options)
+      : runtime_{scenario, options.run_dir, {}, {}, {}} {
     for (const auto& [name, unused] : scenario.materials) runtime_.material_names.push_back(name);
-    runtime_.renderer = [this, &world]() -> RangeRenderer& {
+    // Views are asked for by the sensors; the renderer is made for the first one.
+    runtime_.add_render_view = [this, &world, &options](const RenderViewRequest& request) {
       if (!renderer_) {
-        renderer_ = make_gl_range_renderer();
+        renderer_ = options.make_renderer ? options.make_renderer() : make_gl_range_renderer();
         scene_ = std::make_unique<WorldRenderScene>(world, runtime_.material_names, *renderer_);
       }
-      return *renderer_;
+      const std::uint32_t missing = request.channels & ~kRangeSensorChannels;
+      if (missing != 0) {
+        throw RunFailure("the renderer cannot produce the image channels " +
+                         render_channel_names(missing));
+      }
+      return renderer_->add_camera(request.camera);
     };
-    runtime_.sync_scene = [this](const World& w) {
-      if (scene_) scene_->sync(w);
+    runtime_.render_views = [this](const World& w, const std::vector<RenderViewJob>& jobs) {
+      scene_->sync(w);
+      for (const RenderViewJob& job : jobs) renderer_->render(job.view, job.X_WC, *job.out);
     };
     for (const SensorSpec& spec : scenario.sensors) {
       sensors_.push_back(extensions.sensors.find(spec.type)->create_sensor(spec, world, runtime_));
@@ -192,7 +199,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   std::unique_ptr<SensorSet> sensor_set;
   std::unique_ptr<PipelineSet> pipeline_set;
   try {
-    sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options.run_dir);
+    sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options);
     SensorSet& sensors = *sensor_set;
     pipeline_set = std::make_unique<PipelineSet>(scenario, extensions, world, options, sensors);
     PipelineSet& pipelines = *pipeline_set;

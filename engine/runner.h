@@ -7,6 +7,7 @@
 
 #include "engine/extensions.h"
 #include "engine/recorder.h"
+#include "engine/render/range_renderer.h"
 #include "engine/scenario.h"
 #include "engine/sim_pipeline.h"
 #include "engine/world.h"
@@ -21,6 +22,9 @@ struct RunOptions {
   /// Optional: pipelines added by the caller (not the scenario), stepped after the scenario's.
   std::function<std::vector<std::unique_ptr<SimPipeline>>(World&, const PipelineRuntime&)>
       extra_pipelines;
+  /// Optional: makes the renderer the sensors' views use (default: OSMesa GL,
+  /// make_gl_range_renderer; tests may pass the CPU ray caster).
+  std::function<std::unique_ptr<RangeRenderer>()> make_renderer;
 };
 
 /// Runs the scenario to its end, to a runtime failure (outcome "error") or to a stop request

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/render/range_renderer.h"
+#include <Eigen/Geometry>
+
+#include "engine/render/render_view.h"
 #include "engine/scenario.h"
+#include "engine/sensor_outputs.h"
 #include "engine/world.h"
 
 namespace vtr {
@@ -28,15 +31,34 @@ class SimSensor {
   virtual void finish() = 0;
   /// Frames taken so far.
   virtual std::uint64_t frame_count() const = 0;
+  /// Time between two frames, seconds.
+  virtual double period_s() const = 0;
+  /// Pose of the sensor's optical frame (x right, y down, z forward) in the world now, metres.
+  virtual Eigen::Isometry3d pose_in_world(const World& world) const = 0;
+  /// True when the sensor writes frames to frames/NAME/ at all.
+  virtual bool recording() const = 0;
+  /// True when frame `sequence` is (or will be) written to frames/NAME/.
+  virtual bool records(std::uint64_t sequence) const = 0;
+  /// Path of a file of recorded frame `sequence`: frames/NAME/NNNNNN + suffix (e.g.
+  /// "_overlay.png").
+  virtual std::string frame_file(std::uint64_t sequence, const std::string& suffix) const = 0;
+  /// The typed outputs, holding the latest frame of each kind (see engine/sensor_outputs.h).
+  const SensorOutputs& outputs() const { return outputs_; }
+
+ protected:
+  SensorOutputs outputs_;  ///< filled by the sensor's constructor with its buffers
 };
 
 /// Services of the run that sensors share.
 struct SensorRuntime {
-  const Scenario& scenario;                      ///< the resolved scenario
-  std::string run_dir;                           ///< run directory (frames go below it)
-  std::vector<std::string> material_names;       ///< renderer material index -> material name
-  std::function<RangeRenderer&()> renderer;      ///< the shared range renderer (made on first use)
-  std::function<void(const World&)> sync_scene;  ///< copies body poses into the renderer
+  const Scenario& scenario;                 ///< the resolved scenario
+  std::string run_dir;                      ///< run directory (frames go below it)
+  std::vector<std::string> material_names;  ///< renderer material index -> material name
+  /// Creates a view of the run's renderer for what the sensor needs (the renderer is made on
+  /// first use); returns its handle. Throws RunFailure when no renderer has those channels.
+  std::function<std::size_t(const RenderViewRequest& request)> add_render_view;
+  /// Renders the jobs (views at their poses; a stereo pair in one call) of the world as it is now.
+  std::function<void(const World& world, const std::vector<RenderViewJob>& jobs)> render_views;
 };
 
 }  // namespace vtr

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/extensions.h"
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
 
 namespace vtr {
 

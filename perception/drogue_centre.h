@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "interfaces/frames.h"
 #include "perception/circle_fit.h"
-#include "sensors/frames.h"
 
 namespace vtr {
 

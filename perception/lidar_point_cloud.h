@@ -4,7 +4,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
+#include "interfaces/pixel_ray.h"
 
 namespace vtr {
 
@@ -18,16 +19,6 @@ enum class LidarProjection {
 /// fov_h_rad / fov_v_rad: full fields of view in radians; width/height in pixels.
 Eigen::Vector3d lidar_pixel_direction(int row, int col, int width, int height, double fov_h_rad,
                                       double fov_v_rad, LidarProjection projection);
-
-/// Unit ray of the centre of pixel (row, col) from the frame's own intrinsics K and radial
-/// distortion: the inverse of the pinhole model x = K [R | -R C] X (seed 000 Eq. 1-2), with the
-/// distorted normalised coordinates undistorted first.
-Eigen::Vector3d lidar_pixel_ray(int row, int col, const FlashLidarFrame& frame);
-
-/// Unit ray through the image point (u, v) in pixels (u = column + 0.5 at a pixel centre), for
-/// intrinsics K (row-major) and radial distortion {k1, k2}.
-Eigen::Vector3d lidar_pixel_ray_at(double u, double v, const std::array<double, 9>& K,
-                                   const std::array<double, 2>& distortion);
 
 /// Points (metres, optical frame) of every pixel flagged kLidarValid and not kLidarDead.
 /// Radial range r along the pixel direction d gives p = r * d. kPinhole uses lidar_pixel_ray

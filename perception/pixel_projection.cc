@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "perception/lens_distortion.h"
+#include "interfaces/lens_distortion.h"
 
 namespace vtr {
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
 
 namespace vtr {
 

@@ -2,7 +2,6 @@
 
 #include "engine/input_error.h"
 #include "pipelines/lidar_dataset_sample.h"
-#include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 namespace {
@@ -10,17 +9,16 @@ namespace {
 class DatasetCapture final : public SimPipeline {
  public:
   DatasetCapture(const DatasetCaptureConfig& config, const PipelineRuntime& runtime,
-                 const FlashLidarSensor& lidar)
-      : config_(config), scenario_(runtime.scenario), lidar_(lidar) {}
+                 const SimSensor& lidar, const FlashLidarFrame& frame, const FlashLidarTruth& truth)
+      : config_(config), scenario_(runtime.scenario), lidar_(lidar), frame_(frame), truth_(truth) {}
 
   const std::string& name() const override { return name_; }
 
   void after_step(World& world) override {
     if (lidar_.frame_count() == frames_seen_ || finished()) return;
     frames_seen_ = lidar_.frame_count();
-    const FlashLidarFrame& frame = lidar_.last_frame();
-    if (frame.sequence % config_.every != 0) return;
-    DatasetSample sample = lidar_dataset_sample(frame, config_.sensor, world, scenario_);
+    if (frame_.sequence % config_.every != 0) return;
+    DatasetSample sample = lidar_dataset_sample(frame_, truth_, config_.sensor, world, scenario_);
     sample.index = config_.first_index + captured_;
     sample.episode = config_.episode;
     sample.seed = config_.seed;
@@ -39,7 +37,9 @@ class DatasetCapture final : public SimPipeline {
   std::string name_ = "dataset_capture";
   DatasetCaptureConfig config_;
   const Scenario& scenario_;
-  const FlashLidarSensor& lidar_;
+  const SimSensor& lidar_;
+  const FlashLidarFrame& frame_;  // the sensor's "lidar_frame" output
+  const FlashLidarTruth& truth_;  // its "lidar_truth" output
   std::uint64_t frames_seen_ = 0;
   std::uint64_t captured_ = 0;
 };
@@ -48,12 +48,16 @@ class DatasetCapture final : public SimPipeline {
 
 std::unique_ptr<SimPipeline> make_dataset_capture(const DatasetCaptureConfig& config,
                                                   const PipelineRuntime& runtime) {
-  const auto* lidar = dynamic_cast<const FlashLidarSensor*>(runtime.find_sensor(config.sensor));
-  if (lidar == nullptr) {
-    throw_option_error("--sensor",
-                       "the scenario has no flash_lidar sensor named '" + config.sensor + "'");
+  const SimSensor* lidar = runtime.find_sensor(config.sensor);
+  const FlashLidarFrame* frame =
+      lidar == nullptr ? nullptr : lidar->outputs().latest<FlashLidarFrame>();
+  const FlashLidarTruth* truth =
+      lidar == nullptr ? nullptr : lidar->outputs().latest<FlashLidarTruth>();
+  if (frame == nullptr || truth == nullptr) {
+    throw_option_error("--sensor", "the scenario has no sensor named '" + config.sensor +
+                                       "' with flash-LiDAR frames and their truth");
   }
-  return std::make_unique<DatasetCapture>(config, runtime, *lidar);
+  return std::make_unique<DatasetCapture>(config, runtime, *lidar, *frame, *truth);
 }
 
 }  // namespace vtr

@@ -5,8 +5,8 @@
 
 #include <string>
 
+#include "interfaces/frames.h"
 #include "perception/drogue_centre.h"
-#include "sensors/frames.h"
 
 namespace vtr {
 

@@ -37,8 +37,9 @@ bool pixel_index(const FlashLidarFrame& f, const Eigen::Vector2d& uv, std::size_
   return true;
 }
 
-ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW,
-                         const World& world, const EntitySpec& entity, const DrogueTarget& target) {
+ObjectLabel drogue_label(const FlashLidarFrame& f, const FlashLidarTruth& truth,
+                         const Eigen::Isometry3d& X_SW, const World& world,
+                         const EntitySpec& entity, const DrogueTarget& target) {
   ObjectLabel label;
   label.name = entity.name;
   label.category = entity.model;
@@ -56,7 +57,7 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
   int x0 = f.width, y0 = f.height, x1 = -1, y1 = -1;
   for (int row = 0; row < f.height; ++row) {
     for (int col = 0; col < f.width; ++col) {
-      const std::uint32_t id = f.object_id[f.index(row, col)];
+      const std::uint32_t id = truth.object_id[f.index(row, col)];
       if (std::find(label.ids.begin(), label.ids.end(), id) == label.ids.end()) continue;
       ++label.pixel_count;
       x0 = std::min(x0, col), y0 = std::min(y0, row), x1 = std::max(x1, col),
@@ -86,9 +87,9 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
       // Unoccluded when the pixel sees the drogue itself (its own rods do not hide it, as in BOP's
       // visib_fract) or nothing nearer than the ring point (the pixel centre may pass beside a
       // thin band and hit the background: that is not an occlusion).
-      const float seen = f.ideal_range_m[i];
+      const float seen = truth.ideal_range_m[i];
       const bool own =
-          std::find(label.ids.begin(), label.ids.end(), f.object_id[i]) != label.ids.end();
+          std::find(label.ids.begin(), label.ids.end(), truth.object_id[i]) != label.ids.end();
       if (own || !std::isfinite(seen) || seen >= p_S.norm() - 0.05) ++visible;
     }
     radii_px.push_back(count > 0 ? nlohmann::json(sum / count) : nlohmann::json());
@@ -102,8 +103,9 @@ ObjectLabel drogue_label(const FlashLidarFrame& f, const Eigen::Isometry3d& X_SW
 
 }  // namespace
 
-DatasetSample lidar_dataset_sample(const FlashLidarFrame& f, const std::string& sensor,
-                                   const World& world, const Scenario& scenario) {
+DatasetSample lidar_dataset_sample(const FlashLidarFrame& f, const FlashLidarTruth& truth,
+                                   const std::string& sensor, const World& world,
+                                   const Scenario& scenario) {
   DatasetSample s;
   s.frame = f.sequence;
   s.stamp_s = f.stamp_s;
@@ -114,8 +116,8 @@ DatasetSample lidar_dataset_sample(const FlashLidarFrame& f, const std::string& 
   s.X_WS = frame_pose(f);
   s.channels.push_back({"range", "m", f.height, f.width, lidar_range_image(f), {}});
   s.channels.push_back({"intensity", "counts", f.height, f.width, lidar_intensity_image(f), {}});
-  s.channels.push_back({"ideal_range", "m", f.height, f.width, f.ideal_range_m, {}});
-  s.channels.push_back({"object_id", "id", f.height, f.width, {}, f.object_id});
+  s.channels.push_back({"ideal_range", "m", f.height, f.width, truth.ideal_range_m, {}});
+  s.channels.push_back({"object_id", "id", f.height, f.width, {}, truth.object_id});
   for (int row = 0; row < f.height; ++row) {
     for (int col = 0; col < f.width; ++col) {
       const std::size_t i = f.index(row, col);
@@ -125,14 +127,14 @@ DatasetSample lidar_dataset_sample(const FlashLidarFrame& f, const std::string& 
     }
   }
   std::set<std::uint32_t> seen;
-  for (std::uint32_t id : f.object_id)
+  for (std::uint32_t id : truth.object_id)
     if (id > 0) seen.insert(id);
   for (std::uint32_t id : seen)
     if (id - 1 < world.body_count()) s.object_names[std::to_string(id)] = world.body_name(id - 1);
   const Eigen::Isometry3d X_SW = s.X_WS.inverse();
   for (const EntitySpec& entity : scenario.entities) {
     const auto target = world.port<DrogueTarget>(entity.name);
-    if (target) s.objects.push_back(drogue_label(f, X_SW, world, entity, *target));
+    if (target) s.objects.push_back(drogue_label(f, truth, X_SW, world, entity, *target));
   }
   return s;
 }

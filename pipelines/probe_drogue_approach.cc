@@ -18,7 +18,6 @@
 #include "pipelines/estimate_log.h"
 #include "pipelines/hose_trail_monitor.h"
 #include "pipelines/pipeline_config.h"
-#include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 namespace {
@@ -61,7 +60,8 @@ void visit_guidance(ParamVisitor& v, ProbeDrogueGuidanceParams& g) {
 }
 
 void visit_params(ParamVisitor& v, ApproachParams& p) {
-  v.sensor("sensor", p.sensor, {"lidar_frame"}, "the flash LiDAR whose frames are used");
+  v.sensor("sensor", p.sensor, {OutputKind<FlashLidarFrame>::name},
+           "the flash LiDAR whose frames are used");
   v.entity("receiver", p.receiver, {"receiver_aircraft"}, "the receiver that flies the probe");
   v.entity("drogue", p.drogue, {"hose_drogue"}, "the hose and drogue to engage");
   v.group("perception", "the seed 000 Sec. 3.4 drogue-centre estimator",
@@ -88,13 +88,14 @@ class ProbeDrogueApproach final : public SimPipeline {
         judge_(p_.catch_criteria),
         monitor_(world, p_.drogue, runtime.scenario, runtime.run_dir + "/hose.csv"),
         overlay_(runtime.scenario.record.overlay) {
-    lidar_ = dynamic_cast<FlashLidarSensor*>(runtime.find_sensor(p_.sensor));
+    lidar_ = runtime.find_sensor(p_.sensor);
+    frame_ = lidar_ == nullptr ? nullptr : lidar_->outputs().latest<FlashLidarFrame>();
     receiver_ = world.port<ReceiverAircraftPort>(p_.receiver);
     drogue_ = world.port<DrogueTarget>(p_.drogue);
     hose_ = world.port<HoseDroguePort>(p_.drogue + "/hose");
-    if (lidar_ == nullptr || !receiver_ || !drogue_ || !hose_)
+    if (frame_ == nullptr || !receiver_ || !drogue_ || !hose_)
       throw RunFailure("pipeline '" + name_ + "': sensor, receiver or drogue port missing");
-    overlay_ = overlay_ && lidar_->params().record;
+    overlay_ = overlay_ && lidar_->recording();
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
         << "t_s,frame,phase,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,x_W_m,y_W_m,"
@@ -117,7 +118,7 @@ class ProbeDrogueApproach final : public SimPipeline {
     monitor_.sample(world);
     if (lidar_->frame_count() != frames_seen_) {
       frames_seen_ = lidar_->frame_count();
-      on_frame(world, lidar_->last_frame(), X_WR, tip_W);
+      on_frame(world, *frame_, X_WR, tip_W);
     }
     if (guidance_.closure_started_s()) monitor_.end_free_trail(*guidance_.closure_started_s());
     finished_ = judge_.crossing_s() && t >= *judge_.crossing_s() + p_.end_after_contact_s - 1e-9;
@@ -189,7 +190,8 @@ class ProbeDrogueApproach final : public SimPipeline {
   CatchJudge judge_;
   HoseTrailMonitor monitor_;
   bool overlay_;
-  FlashLidarSensor* lidar_ = nullptr;
+  SimSensor* lidar_ = nullptr;              // the sensor (typed output below)
+  const FlashLidarFrame* frame_ = nullptr;  // its latest "lidar_frame" output
   std::shared_ptr<ReceiverAircraftPort> receiver_;
   std::shared_ptr<DrogueTarget> drogue_;
   std::shared_ptr<HoseDroguePort> hose_;

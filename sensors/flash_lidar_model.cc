@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "perception/lens_distortion.h"
+#include "interfaces/lens_distortion.h"
 
 namespace vtr {
 namespace {
@@ -119,7 +119,8 @@ LidarDefectMaps draw_lidar_defects(std::size_t pixels, const LidarNoiseParams& n
   return maps;
 }
 
-void init_lidar_frame(const FlashLidarParams& p, const FlashLidarGeometry& g, FlashLidarFrame& f) {
+void init_lidar_frame(const FlashLidarParams& p, const FlashLidarGeometry& g, FlashLidarFrame& f,
+                      FlashLidarTruth& truth) {
   f.width = p.width;
   f.height = p.height;
   f.fov_horizontal_rad = p.fov_horizontal_deg * M_PI / 180.0;
@@ -130,13 +131,15 @@ void init_lidar_frame(const FlashLidarParams& p, const FlashLidarGeometry& g, Fl
   f.range_m.assign(n, kNaN);
   f.intensity_counts.assign(n, 0);
   f.flags.assign(n, kLidarNoReturn);
-  f.ideal_range_m.assign(n, kNaN);
-  f.object_id.assign(n, 0);
+  truth.width = p.width;
+  truth.height = p.height;
+  truth.ideal_range_m.assign(n, kNaN);
+  truth.object_id.assign(n, 0);
 }
 
 void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry& g,
                        const FlashLidarParams& p, const std::vector<LidarMaterial>& materials,
-                       double extinction_per_m, std::vector<float>& amplitude, FlashLidarFrame& f) {
+                       double extinction_per_m, std::vector<float>& amplitude, FlashLidarTruth& f) {
   const std::size_t n = f.size();
   amplitude.resize(n);
   const double transmitted = transmitted_counts_m2(p.laser);
@@ -160,7 +163,8 @@ void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry
 }
 
 void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& p,
-                           const LidarDefectMaps& defects, RandomStream& rng, FlashLidarFrame& f) {
+                           const LidarDefectMaps& defects, RandomStream& rng,
+                           const FlashLidarTruth& truth, FlashLidarFrame& f) {
   const LidarNoiseParams& z = p.noise;
   const double threshold = p.laser.detection_threshold_counts;
   const double saturation = p.laser.saturation_level_counts;
@@ -188,7 +192,7 @@ void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidar
       continue;
     }
     const bool saturated = a >= saturation;
-    const double ideal = f.ideal_range_m[i];
+    const double ideal = truth.ideal_range_m[i];
     double range = ideal;
     if (z.enabled) {
       // Saturated returns use the interpolated, walk-free time of flight (seed 000 Sec. 2.3).

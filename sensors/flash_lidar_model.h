@@ -9,8 +9,9 @@
 
 #include "engine/random_stream.h"
 #include "engine/render/range_renderer.h"
+#include "interfaces/frames.h"
+#include "interfaces/lidar_truth.h"
 #include "sensors/flash_lidar_params.h"
-#include "sensors/frames.h"
 
 namespace vtr {
 
@@ -62,23 +63,24 @@ LidarDefectMaps draw_lidar_defects(std::size_t pixels, const LidarNoiseParams& n
                                    RandomStream& stream);
 
 /// Allocates a frame's buffers and fills its fixed fields (size, K, distortion, fields of view).
+/// Sizes `truth` to match.
 void init_lidar_frame(const FlashLidarParams& params, const FlashLidarGeometry& geometry,
-                      FlashLidarFrame& frame);
+                      FlashLidarFrame& frame, FlashLidarTruth& truth);
 
-/// Ideal stage: per sensor pixel, the noise-free range and object (frame.ideal_range_m,
-/// frame.object_id) and the received amplitude (`amplitude`, counts; 0 = nothing within range).
+/// Ideal stage: per sensor pixel, the noise-free range and object (truth.ideal_range_m,
+/// truth.object_id) and the received amplitude (`amplitude`, counts; 0 = nothing within range).
 /// `materials` is indexed by the renderer's material index.
 void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry& geometry,
                        const FlashLidarParams& params, const std::vector<LidarMaterial>& materials,
                        double extinction_per_m, std::vector<float>& amplitude,
-                       FlashLidarFrame& frame);
+                       FlashLidarTruth& truth);
 
 /// Detection stage, one pass over the pixels: gain non-uniformity, dead/hot pixels, dropouts,
 /// threshold, saturation (walk-free, seed 000 Sec. 2.3), range walk, Gaussian noise
 /// sigma = a + b r, quantisation. With noise disabled only threshold and saturation apply.
-/// Writes frame.range_m, intensity_counts and flags.
+/// Reads truth.ideal_range_m; writes frame.range_m, intensity_counts and flags.
 void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& params,
                            const LidarDefectMaps& defects, RandomStream& noise_stream,
-                           FlashLidarFrame& frame);
+                           const FlashLidarTruth& truth, FlashLidarFrame& frame);
 
 }  // namespace vtr

@@ -8,7 +8,7 @@
 #include "engine/number_format.h"
 #include "engine/rotation.h"
 #include "engine/yaml_json.h"
-#include "perception/lidar_point_cloud.h"
+#include "interfaces/pixel_ray.h"
 #include "sensors/lidar_frame_io.h"
 
 namespace vtr {
@@ -26,7 +26,6 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
       params_(spec.params.get<FlashLidarParams>()),
       geometry_(make_flash_lidar_geometry(params_)),
       runtime_(runtime),
-      renderer_(runtime.renderer()),
       noise_stream_(runtime.scenario.seed, "sensor/" + spec.name + "/noise") {
   const auto body = world.find_body(params_.mount_entity);
   if (!body) {
@@ -37,7 +36,7 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
   mount_.p_BM_m = params_.mount_xyz_m;
   mount_.R_BM = quaternion_from_rpy_deg(params_.mount_rpy_deg);
   stride_ = std::llround(1.0 / (params_.rate_hz * runtime.scenario.physics.dt_s));
-  camera_ = renderer_.add_camera(geometry_.render);
+  view_ = runtime.add_render_view({geometry_.render, kRangeSensorChannels});
   for (const auto& material_name : runtime.material_names) {
     const MaterialSpec& m = runtime.scenario.materials.at(material_name);
     materials_.push_back({m.reflectivity, m.retroreflective});
@@ -46,7 +45,9 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
   RandomStream defect_stream(runtime.scenario.seed, "sensor/" + spec.name + "/defects");
   defects_ = draw_lidar_defects(static_cast<std::size_t>(params_.width) * params_.height,
                                 params_.noise, defect_stream);
-  init_lidar_frame(params_, geometry_, frame_);
+  init_lidar_frame(params_, geometry_, frame_, truth_);
+  outputs_.publish(&frame_);
+  outputs_.publish(&truth_);
   if (params_.record) {
     frame_dir_ = runtime.run_dir + "/frames/" + name_;
     std::filesystem::create_directories(frame_dir_);
@@ -59,12 +60,12 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
 
 void FlashLidarSensor::capture(const World& world) {
   const Eigen::Isometry3d X_WS = optical_pose_in_world(world.state(body_).pose(), mount_);
-  runtime_.sync_scene(world);
-  renderer_.render(camera_, X_WS, rendered_);
+  runtime_.render_views(world, {{view_, X_WS, &rendered_}});
   lidar_ideal_stage(rendered_, geometry_, params_, materials_, extinction_per_m_, amplitude_,
-                    frame_);
-  lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, frame_);
+                    truth_);
+  lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, truth_, frame_);
   frame_.sequence = frames_;
+  truth_.sequence = frames_;
   frame_.stamp_s = world.time_s();
   Eigen::Quaterniond q(X_WS.linear());
   q.normalize();
@@ -145,7 +146,7 @@ void register_flash_lidar(Extensions& extensions) {
   type.name = "flash_lidar";
   type.description = "3-D flash LiDAR (seed 000 ASC 128x128, seed 002 Peregrine 32x128)";
   declare_params<FlashLidarParams>(type);
-  type.outputs = {"lidar_frame"};
+  type.outputs = {OutputKind<FlashLidarFrame>::name, OutputKind<FlashLidarTruth>::name};
   type.create_sensor = [](const SensorSpec& spec, const World& world, SensorRuntime& runtime) {
     return std::make_unique<FlashLidarSensor>(spec, world, runtime);
   };

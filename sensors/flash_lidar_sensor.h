@@ -26,16 +26,17 @@ class FlashLidarSensor final : public SimSensor {
   void finish() override;
   std::uint64_t frame_count() const override { return frames_; }
 
-  /// The last frame taken.
-  const FlashLidarFrame& last_frame() const { return frame_; }
-  /// Pose of the optical frame in the world now (x right, y down, z forward), metres.
-  Eigen::Isometry3d pose_in_world(const World& world) const;
-  /// Path of a file of recorded frame `sequence`: frames/NAME/NNNNNN + suffix (e.g. "_range.npy").
-  std::string frame_file(std::uint64_t sequence, const std::string& suffix) const;
-  /// True when frame `sequence` is (or will be) written to frames/NAME/.
-  bool records(std::uint64_t sequence) const {
+  double period_s() const override { return 1.0 / params_.rate_hz; }
+  Eigen::Isometry3d pose_in_world(const World& world) const override;
+  bool recording() const override { return params_.record; }
+  bool records(std::uint64_t sequence) const override {
     return params_.record && sequence % static_cast<std::uint64_t>(params_.record_every) == 0;
   }
+  std::string frame_file(std::uint64_t sequence, const std::string& suffix) const override;
+  /// The last frame taken (also published as output "lidar_frame").
+  const FlashLidarFrame& last_frame() const { return frame_; }
+  /// Its ground truth (also published as output "lidar_truth").
+  const FlashLidarTruth& last_truth() const { return truth_; }
   /// Resolved parameters.
   const FlashLidarParams& params() const { return params_; }
 
@@ -50,8 +51,7 @@ class FlashLidarSensor final : public SimSensor {
   std::size_t body_ = 0;
   std::int64_t stride_ = 1;
   SensorRuntime& runtime_;
-  RangeRenderer& renderer_;
-  std::size_t camera_ = 0;
+  std::size_t view_ = 0;
   std::vector<LidarMaterial> materials_;
   double extinction_per_m_ = 0.0;
   RandomStream noise_stream_;
@@ -59,6 +59,7 @@ class FlashLidarSensor final : public SimSensor {
   IdealRangeImage rendered_;
   std::vector<float> amplitude_;
   FlashLidarFrame frame_;
+  FlashLidarTruth truth_;
   std::uint64_t frames_ = 0;
   std::string frame_dir_;
   std::unique_ptr<StreamedFile> index_;

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "engine/array_io.h"
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
 
 namespace vtr {
 

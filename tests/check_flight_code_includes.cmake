@@ -1,7 +1,9 @@
-# Fails if flight code (perception/, controllers/) includes simulator headers (DESIGN.md).
-file(GLOB_RECURSE sources ${ROOT}/perception/*.h ${ROOT}/perception/*.cc
+# Fails if flight code (interfaces/, perception/, controllers/) includes simulator headers, or
+# sensors/ includes perception/ (DESIGN.md: one way only).
+file(GLOB_RECURSE sources ${ROOT}/interfaces/*.h ${ROOT}/interfaces/*.cc
+                          ${ROOT}/perception/*.h ${ROOT}/perception/*.cc
                           ${ROOT}/controllers/*.h ${ROOT}/controllers/*.cc)
-set(forbidden "#include[ \t]*[<\"](engine/|models/|btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|GL/|yaml-cpp|assimp|tiny_gltf)")
+set(forbidden "#include[ \t]*[<\"](engine/|models/|sensors/|pipelines/|apps/|bench/|btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|GL/|yaml-cpp|assimp|tiny_gltf)")
 set(checked 0)
 foreach(file ${sources})
   file(STRINGS ${file} lines REGEX "^[ \t]*#include")
@@ -10,10 +12,14 @@ foreach(file ${sources})
     if(line MATCHES "${forbidden}")
       message(FATAL_ERROR "${file}: flight code must not include simulator headers: ${line}")
     endif()
-    if(line MATCHES "#include[ \t]*\"sensors/" AND NOT line MATCHES "sensors/frames.h")
-      message(FATAL_ERROR "${file}: flight code may include only sensors/frames.h from sensors/: ${line}")
-    endif()
   endforeach()
+endforeach()
+file(GLOB_RECURSE sensor_sources ${ROOT}/sensors/*.h ${ROOT}/sensors/*.cc)
+foreach(file ${sensor_sources})
+  file(STRINGS ${file} lines REGEX "^[ \t]*#include[ \t]*\"perception/")
+  if(lines)
+    message(FATAL_ERROR "${file}: sensors/ must not include perception/ (shared pieces live in interfaces/): ${lines}")
+  endif()
 endforeach()
 if(checked EQUAL 0)
   message(FATAL_ERROR "no flight-code sources found under ${ROOT}")

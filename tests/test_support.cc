@@ -10,9 +10,7 @@
 
 #include "engine/input_error.h"
 #include "models/builtin_models.h"
-#include "pipelines/drogue_ground_test.h"
-#include "pipelines/hose_trail_monitor.h"
-#include "pipelines/probe_drogue_approach.h"
+#include "pipelines/builtin_pipelines.h"
 #include "sensors/builtin_sensors.h"
 
 namespace vtr::test {
@@ -22,9 +20,7 @@ const Extensions& extensions() {
     Extensions e;
     register_builtin_models(e);
     register_builtin_sensors(e);
-    register_drogue_ground_test(e);
-    register_hose_trail(e);
-    register_probe_drogue_approach(e);
+    register_builtin_pipelines(e);
     return e;
   }();
   return all;

@@ -6,5 +6,6 @@ vtr_library(vtr_render
   mesh_closure.cc
   osmesa_context.cc
   range_renderer.cc
+  render_view.cc
   raycast_range_renderer.cc)
 target_link_libraries(vtr_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA)

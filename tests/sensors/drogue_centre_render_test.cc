@@ -36,12 +36,13 @@ Result estimate_at(double distance, double dy, double dz, bool noise, std::uint6
   IdealRangeImage image;
   renderer->render(camera, X_WS, image);
   FlashLidarFrame frame;
-  init_lidar_frame(params, geometry, frame);
+  FlashLidarTruth frame_truth;
+  init_lidar_frame(params, geometry, frame, frame_truth);
   RandomStream defects_stream(seed, "defects"), rng(seed, "noise");
   const LidarDefectMaps defects = draw_lidar_defects(frame.size(), params.noise, defects_stream);
   std::vector<float> amplitude;
-  lidar_ideal_stage(image, geometry, params, {{0.9, true}}, 0.0, amplitude, frame);
-  lidar_detection_stage(amplitude, params, defects, rng, frame);
+  lidar_ideal_stage(image, geometry, params, {{0.9, true}}, 0.0, amplitude, frame_truth);
+  lidar_detection_stage(amplitude, params, defects, rng, frame_truth, frame);
   const DrogueCentreEstimate e = estimate_drogue_centre(frame, {});
   // The true centre (front face of the ring) projected with K.
   const Eigen::Vector3d p_S = X_WS.inverse() * Eigen::Vector3d(distance - 0.015, dy, dz);

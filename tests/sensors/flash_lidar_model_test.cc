@@ -28,19 +28,20 @@ struct Pipeline {
   FlashLidarParams params;
   FlashLidarGeometry geometry;
   FlashLidarFrame frame;
+  FlashLidarTruth truth;
   LidarDefectMaps defects;
   std::vector<float> amplitude;
 
   explicit Pipeline(const FlashLidarParams& p, std::uint64_t seed = 1) : params(p) {
     geometry = make_flash_lidar_geometry(params);
-    init_lidar_frame(params, geometry, frame);
+    init_lidar_frame(params, geometry, frame, truth);
     RandomStream defect_stream(seed, "defects");
     defects = draw_lidar_defects(frame.size(), params.noise, defect_stream);
   }
   void run(const IdealRangeImage& img, const std::vector<LidarMaterial>& materials,
            RandomStream& rng, double extinction_per_m = 0.0) {
-    lidar_ideal_stage(img, geometry, params, materials, extinction_per_m, amplitude, frame);
-    lidar_detection_stage(amplitude, params, defects, rng, frame);
+    lidar_ideal_stage(img, geometry, params, materials, extinction_per_m, amplitude, truth);
+    lidar_detection_stage(amplitude, params, defects, rng, truth, frame);
   }
 };
 
@@ -171,7 +172,7 @@ TEST(FlashLidarModel, SaturationClipsAt12BitsAndIsFlagged) {
   pipe.run(flat_render(128, 128, 80.0f), {kDiffuse}, rng);  // 15.6 counts < threshold 20
   EXPECT_EQ(pipe.frame.flags[0], kLidarNoReturn);
   EXPECT_TRUE(std::isnan(pipe.frame.range_m[0]));
-  EXPECT_NEAR(pipe.frame.ideal_range_m[0], 80.0, 1e-6);  // the truth is kept
+  EXPECT_NEAR(pipe.truth.ideal_range_m[0], 80.0, 1e-6);  // the truth is kept
 }
 
 TEST(FlashLidarModel, DeadPixelFractionAndDropouts) {
@@ -216,15 +217,17 @@ TEST(FlashLidarModel, SameSeedSameBytesOtherSeedOtherNoiseSameIdeal) {
     Pipeline pipe(p, seed);
     RandomStream rng(seed, "sensor/lidar/noise");
     pipe.run(flat_render(128, 128, 12.0f, 0.8f), {kDiffuse}, rng);
-    return pipe.frame;
+    return std::pair{pipe.frame, pipe.truth};
   };
-  const FlashLidarFrame a = run(3), b = run(3), c = run(4);
+  const auto [a, a_truth] = run(3);
+  const auto [b, b_truth] = run(3);
+  const auto [c, c_truth] = run(4);
   EXPECT_EQ(0, std::memcmp(a.range_m.data(), b.range_m.data(), a.range_m.size() * sizeof(float)));
   EXPECT_EQ(a.flags, b.flags);
   EXPECT_EQ(a.intensity_counts, b.intensity_counts);
   EXPECT_NE(0, std::memcmp(a.range_m.data(), c.range_m.data(), a.range_m.size() * sizeof(float)));
-  EXPECT_EQ(0,
-            std::memcmp(a.ideal_range_m.data(), c.ideal_range_m.data(), a.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a_truth.ideal_range_m.data(), c_truth.ideal_range_m.data(),
+                           a.size() * sizeof(float)));
 }
 
 TEST(FlashLidarModel, DistortedGeometrySamplesTheUndistortedRay) {

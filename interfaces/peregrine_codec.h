@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sensors/frames.h"
+#include "interfaces/frames.h"
 
 namespace vtr {
 

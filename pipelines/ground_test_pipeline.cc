@@ -1,4 +1,4 @@
-#include "pipelines/drogue_ground_test.h"
+#include "pipelines/ground_test_pipeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,6 @@
 #include "pipelines/drogue_overlay.h"
 #include "pipelines/estimate_log.h"
 #include "pipelines/pipeline_config.h"
-#include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 namespace {
@@ -55,7 +54,8 @@ void visit_guidance(ParamVisitor& v, GroundTestGuidanceParams& g) {
 }  // namespace
 
 void visit_params(ParamVisitor& v, DrogueGroundTestParams& p) {
-  v.sensor("sensor", p.sensor, {"lidar_frame"}, "the flash LiDAR whose frames are used");
+  v.sensor("sensor", p.sensor, {OutputKind<FlashLidarFrame>::name},
+           "the flash LiDAR whose frames are used");
   v.entity("robot", p.robot, {"ground_robot"}, "the ground robot that carries the sensor");
   v.entity("drogue", p.drogue, {"mock_drogue", "ma3_drogue"}, "the drogue to catch");
   v.group("perception", "the Sec. 3.4 drogue-centre estimator",
@@ -83,12 +83,13 @@ class DrogueGroundTest final : public SimPipeline {
         guidance_(p_.guidance),
         judge_(p_.catch_criteria),
         overlay_(runtime.scenario.record.overlay) {
-    lidar_ = dynamic_cast<FlashLidarSensor*>(runtime.find_sensor(p_.sensor));
+    lidar_ = runtime.find_sensor(p_.sensor);
+    frame_ = lidar_ == nullptr ? nullptr : lidar_->outputs().latest<FlashLidarFrame>();
     robot_ = world.port<GroundRobotPort>(p_.robot);
     drogue_ = world.port<DrogueTarget>(p_.drogue);
-    if (lidar_ == nullptr || !robot_ || !drogue_)
+    if (frame_ == nullptr || !robot_ || !drogue_)
       throw RunFailure("pipeline '" + name_ + "': sensor, robot or drogue port missing");
-    overlay_ = overlay_ && lidar_->params().record;
+    overlay_ = overlay_ && lidar_->recording();
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
         << "t_s,frame,phase,perceiving,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,"
@@ -106,7 +107,7 @@ class DrogueGroundTest final : public SimPipeline {
     judge_.update(t, X_WS.translation(), X_WD);
     if (lidar_->frame_count() != frames_seen_) {
       frames_seen_ = lidar_->frame_count();
-      on_frame(lidar_->last_frame(), X_WS, X_WD);
+      on_frame(*frame_, X_WS, X_WD);
     }
     if (guidance_.phase() == ApproachPhase::kDone && !done_at_s_) done_at_s_ = t;
     finished_ = done_at_s_ && t >= *done_at_s_ + p_.end_after_hold_s - 1e-9;
@@ -173,14 +174,15 @@ class DrogueGroundTest final : public SimPipeline {
     }
   }
 
-  double lidar_period() const { return 1.0 / lidar_->params().rate_hz; }
+  double lidar_period() const { return lidar_->period_s(); }
 
   std::string name_;
   DrogueGroundTestParams p_;
   GroundTestGuidance guidance_;
   CatchJudge judge_;
   bool overlay_;
-  FlashLidarSensor* lidar_ = nullptr;
+  SimSensor* lidar_ = nullptr;              // the sensor (typed output below)
+  const FlashLidarFrame* frame_ = nullptr;  // its latest "lidar_frame" output
   std::shared_ptr<GroundRobotPort> robot_;
   std::shared_ptr<DrogueTarget> drogue_;
   std::unique_ptr<StreamedFile> estimates_;

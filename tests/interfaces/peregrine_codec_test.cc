@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sensors/peregrine_codec.h"
+#include "interfaces/peregrine_codec.h"
 
 namespace vtr {
 namespace {

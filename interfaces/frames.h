@@ -35,9 +35,7 @@ struct FlashLidarFrame {
   std::array<double, 4> q_WS_wxyz{1, 0, 0, 0};  ///< optical-frame orientation in the world
   std::vector<float> range_m;  ///< measured radial range, metres; NaN where no return
   std::vector<std::uint16_t> intensity_counts;  ///< received amplitude, 12-bit ADC counts
-  std::vector<std::uint8_t> flags;       ///< LidarPixelFlag bits: the valid/saturated/dead masks
-  std::vector<float> ideal_range_m;      ///< ground truth: noise-free range, metres; NaN = nothing
-  std::vector<std::uint32_t> object_id;  ///< ground truth: object seen (body index + 1); 0 = none
+  std::vector<std::uint8_t> flags;  ///< LidarPixelFlag bits: the valid/saturated/dead masks
 
   /// Number of pixels.
   std::size_t size() const {

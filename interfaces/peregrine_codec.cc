@@ -1,4 +1,4 @@
-#include "sensors/peregrine_codec.h"
+#include "interfaces/peregrine_codec.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "perception/lens_distortion.h"
+#include "interfaces/lens_distortion.h"
 
 namespace vtr {
 

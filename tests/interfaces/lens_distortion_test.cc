@@ -1,7 +1,7 @@
 // Radial distortion round trip.
 #include <gtest/gtest.h>
 
-#include "perception/lens_distortion.h"
+#include "interfaces/lens_distortion.h"
 
 namespace vtr {
 namespace {

@@ -1,0 +1,15 @@
+#include "pipelines/builtin_pipelines.h"
+
+#include "pipelines/ground_test_pipeline.h"
+#include "pipelines/hose_trail_monitor.h"
+#include "pipelines/probe_drogue_approach.h"
+
+namespace vtr {
+
+void register_builtin_pipelines(Extensions& extensions) {
+  register_drogue_ground_test(extensions);
+  register_hose_trail(extensions);
+  register_probe_drogue_approach(extensions);
+}
+
+}  // namespace vtr
