@@ -12,12 +12,15 @@ add_custom_command(
   VERBATIM)
 
 vtr_library(vtr_engine
+  air_mass.cc
   array_io.cc
+  atmosphere.cc
   atomic_file.cc
   collision_shape.cc
   config_node.cc
   csv_table.cc
   did_you_mean.cc
+  dryden_turbulence.cc
   entity_loader.cc
   input_error.cc
   mesh_loader.cc

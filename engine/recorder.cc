@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/air_mass.h"
 #include "engine/number_format.h"
 #include "engine/scenario_writer.h"
 
@@ -28,7 +29,8 @@ RunRecorder::RunRecorder(const std::string& run_dir, const Scenario& scenario, c
       out << ',' << b << '.' << column;
     }
   }
-  out << '\n';
+  // The environment's turbulence at the world origin, world axes (zero in still air).
+  out << ",air.u_mps,air.v_mps,air.w_mps\n";
 }
 
 void RunRecorder::record_truth(const World& world) {
@@ -43,7 +45,10 @@ void RunRecorder::record_truth(const World& world) {
                              s.v_WB_mps.y(), s.v_WB_mps.z()};
     for (const double v : values) out << ',' << format_number(v);
   }
-  out << '\n';
+  const auto air = world.port<AirMass>("air");
+  const Eigen::Vector3d gust = air ? air->gust_W_mps() : Eigen::Vector3d::Zero();
+  out << ',' << format_number(gust.x()) << ',' << format_number(gust.y()) << ','
+      << format_number(gust.z()) << '\n';
 }
 
 void RunRecorder::record_event(double t_s, const std::string& type, const nlohmann::json& fields) {

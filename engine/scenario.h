@@ -45,15 +45,23 @@ struct AtmosphereSpec {
 };
 
 /// Wind disturbance model: "none", or "dryden" (MIL-F-8785C forming filters, driven by the
-/// stream "turbulence" of the run seed; the tanker model sets altitude and airspeed).
+/// stream "turbulence" of the run seed, carried by the mean airspeed: a tanker's, or the wind's).
 struct TurbulenceSpec {
   std::string model = "none";      ///< disturbance model name
   std::string severity = "light";  ///< dryden: "light", "moderate" or "severe"
 };
 
-/// Everything outside the bodies.
+/// Steady wind of the air mass.
+struct WindSpec {
+  /// Air velocity over the ground, world frame, m/s (in an airborne scenario's trim frame the
+  /// tanker's motion through the air is added by the tanker).
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+};
+
+/// Everything outside the bodies: the environment owns the air (engine/air_mass.h).
 struct EnvironmentSpec {
   AtmosphereSpec atmosphere;
+  WindSpec wind;
   TurbulenceSpec turbulence;
 };
 

@@ -85,6 +85,10 @@ EnvironmentSpec load_environment(const ConfigNode& node) {
     e.atmosphere.extinction_per_km = 3.912 / (visibility_m / 1000.0);
   }
   atmosphere.reject_unknown_keys();
+  const ConfigNode wind = node.child_or_null("wind");
+  wind.expect_map();
+  e.wind.velocity_mps = wind.get<Eigen::Vector3d>("velocity_mps", e.wind.velocity_mps);
+  wind.reject_unknown_keys();
   const ConfigNode turbulence = node.child_or_null("turbulence");
   turbulence.expect_map();
   if (turbulence.has("model"))

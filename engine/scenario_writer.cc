@@ -166,6 +166,10 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << YAML::Key << "atmosphere" << YAML::Value << YAML::BeginMap << YAML::Key
       << "extinction_per_km" << YAML::Value
       << format_number(s.environment.atmosphere.extinction_per_km) << YAML::EndMap;
+  out << YAML::Key << "wind" << YAML::Value << YAML::BeginMap << YAML::Key << "velocity_mps"
+      << YAML::Value;
+  emit_vector(out, s.environment.wind.velocity_mps);
+  out << YAML::EndMap;
   out << YAML::Key << "turbulence" << YAML::Value << YAML::BeginMap << YAML::Key << "model"
       << YAML::Value << s.environment.turbulence.model << YAML::Key << "severity" << YAML::Value
       << s.environment.turbulence.severity << YAML::EndMap;

@@ -1,5 +1,6 @@
 #include "engine/spawn.h"
 
+#include "engine/air_mass.h"
 #include "engine/collision_shape.h"
 #include "engine/mesh_primitives.h"
 #include "engine/rotation.h"
@@ -11,6 +12,12 @@ double plane_render_half_size_m(const WorldSpec& world) {
 }
 
 void spawn_entities(const Scenario& scenario, const Extensions& extensions, World& world) {
+  // The environment's air first: models find it as port "air" when they are built, and its
+  // turbulence advances before any model's forces in every substep.
+  auto air = std::make_shared<AirMass>(scenario.environment, scenario.seed,
+                                       scenario.physics.dt_s / scenario.physics.substeps);
+  world.set_port("air", air);
+  world.add_substep_callback([air](World&, double, double) { air->step(); });
   for (const EntitySpec& entity : scenario.entities) {
     if (!entity.shape) {
       extensions.models.find(entity.model)->build(entity, scenario, world);

@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/air_mass.h"
 #include "engine/bullet_convert.h"
 #include "engine/entity_loader.h"
 #include "engine/mesh.h"
 #include "engine/mesh_primitives.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
-#include "models/air_mass.h"
 #include "models/drogue_target.h"
 #include "models/hose_aero.h"
 #include "models/tanker.h"
@@ -111,10 +111,11 @@ class HoseAerodynamics {
           ->applyCentralForce(to_bt(port_->reel_tension_n * forward));
     }
     if (!p_.aerodynamics) return;
-    const Eigen::Vector3d wind = air_->wind_W_mps();
-    const AirProperties& a = air_->air;
     for (std::size_t k = 0; k < port_->links.size(); ++k) {
       btRigidBody* link = world.bullet_body(port_->links[k]);
+      const Eigen::Vector3d p_link = to_eigen(link->getWorldTransform().getOrigin());
+      const AirProperties& a = air_->properties(p_link);
+      const Eigen::Vector3d wind = air_->velocity_W_mps(p_link);
       HoseLinkAero aero;
       aero.radius_m = p_.outer_radius_m;
       aero.length_m = port_->link_lengths_m[k];
@@ -128,7 +129,10 @@ class HoseAerodynamics {
     // Canopy drag acts at the ring (the centre of pressure), behind the coupling.
     const btTransform& X = drogue->getWorldTransform();
     const btVector3 arm = X.getBasis().getColumn(0) * static_cast<btScalar>(port_->ring_offset_m);
-    const Eigen::Vector3d v_ring = to_eigen(drogue->getVelocityInLocalPoint(arm)) - wind;
+    const Eigen::Vector3d p_ring = to_eigen(X.getOrigin() + arm);
+    const AirProperties& a = air_->properties(p_ring);
+    const Eigen::Vector3d v_ring =
+        to_eigen(drogue->getVelocityInLocalPoint(arm)) - air_->velocity_W_mps(p_ring);
     drogue->applyForce(
         to_bt(drogue_drag_force(a.density_kgpm3, p_.drogue_diameter_m, p_.drogue_cd, v_ring)), arm);
   }
@@ -146,8 +150,8 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const HoseChain chain = hose_chain(p);
   const Eigen::Isometry3d X_WT = world.state(tanker->body).pose();
   const Eigen::Vector3d exit_W = X_WT * tanker->hose_exit_T_m;
-  const HoseTrail trail =
-      solve_hose_trail(chain, air->air, air->wind_W_mps(), scenario.physics.gravity_mps2);
+  const HoseTrail trail = solve_hose_trail(
+      chain, air->properties(exit_W), air->velocity_W_mps(exit_W), scenario.physics.gravity_mps2);
 
   auto port = std::make_shared<HoseDroguePort>();
   port->tanker_body = tanker->body;

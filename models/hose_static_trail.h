@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "models/atmosphere.h"
+#include "engine/atmosphere.h"
 
 namespace vtr {
 

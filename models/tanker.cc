@@ -4,12 +4,12 @@
 
 #include <cmath>
 
+#include "engine/air_mass.h"
 #include "engine/entity_loader.h"
 #include "engine/mesh_primitives.h"
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
-#include "models/air_mass.h"
 #include "models/scripted_part.h"
 
 namespace vtr {
@@ -52,25 +52,10 @@ TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const TankerParams& p = entity.params.get<TankerParams>();
   const double yaw = deg_to_rad(90.0 - p.heading_deg);
-  auto air = std::make_shared<AirMass>();
-  air->air = isa_air(p.altitude_m);
-  air->airspeed_mps = p.airspeed_mps;
-  air->R_WT = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const TurbulenceSpec& turbulence = scenario.environment.turbulence;
-  if (turbulence.model == "dryden") {
-    TurbulenceSeverity severity = TurbulenceSeverity::kLight;
-    if (turbulence.severity == "moderate") severity = TurbulenceSeverity::kModerate;
-    if (turbulence.severity == "severe") severity = TurbulenceSeverity::kSevere;
-    const double h = scenario.physics.dt_s / scenario.physics.substeps;
-    air->turbulence = std::make_shared<DrydenGust>(dryden_scales(p.altitude_m, severity),
-                                                   p.airspeed_mps, h, scenario.seed, "turbulence");
-    // MIL-F-8785C components: u along the flight path, v to the right, w down.
-    world.add_substep_callback([air](World&, double, double) {
-      const Eigen::Vector3d& g = air->turbulence->step();
-      air->gust_W_mps = air->R_WT * Eigen::Vector3d(g.x(), -g.y(), -g.z());
-    });
-  }
-  world.set_port("air", air);
+  // The tanker flies through the environment's air: the world (its trim frame) moves at the
+  // airspeed along the heading, at the tanker's altitude.
+  const Eigen::Matrix3d R_WT = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  world.port<AirMass>("air")->set_frame_motion(p.altitude_m, p.airspeed_mps * R_WT.col(0), R_WT);
 
   EntitySpec level = entity;
   level.pose.rpy_deg = {0.0, 0.0, rad_to_deg(yaw)};

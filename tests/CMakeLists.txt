@@ -89,7 +89,7 @@ vtr_test(progress_meter_test engine/sweep/progress_meter_test.cc LIBS vtr_sweep)
 
 # Airborne probe and drogue (issue 6).
 vtr_test(hose_aero_test models/hose_aero_test.cc LIBS vtr_models)
-vtr_test(dryden_turbulence_test models/dryden_turbulence_test.cc LIBS vtr_models)
+vtr_test(dryden_turbulence_test engine/dryden_turbulence_test.cc LIBS vtr_engine)
 vtr_test(hose_drogue_test models/hose_drogue_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(receiver_aircraft_test models/receiver_aircraft_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(probe_drogue_guidance_test controllers/probe_drogue_guidance_test.cc LIBS vtr_controllers)
@@ -107,7 +107,7 @@ endif()
 
 # Mirrored header tests (issue 14).
 vtr_test(pixel_projection_test perception/pixel_projection_test.cc LIBS vtr_perception)
-vtr_test(atmosphere_test models/atmosphere_test.cc LIBS vtr_models)
+vtr_test(atmosphere_test engine/atmosphere_test.cc LIBS vtr_engine)
 vtr_test(hose_static_trail_test models/hose_static_trail_test.cc LIBS vtr_models)
 vtr_test(plane_movement_test models/plane_movement_test.cc LIBS vtr_models)
 vtr_test(rotation_test engine/rotation_test.cc LIBS vtr_engine)

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "models/atmosphere.h"
+#include "engine/atmosphere.h"
 
 namespace vtr {
 namespace {

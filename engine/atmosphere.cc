@@ -1,4 +1,4 @@
-#include "models/atmosphere.h"
+#include "engine/atmosphere.h"
 
 #include <cassert>
 #include <cmath>

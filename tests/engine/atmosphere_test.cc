@@ -1,5 +1,5 @@
 // ISA air against the published standard-atmosphere tables and the laws they come from.
-#include "models/atmosphere.h"
+#include "engine/atmosphere.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Dryden turbulence after MIL-F-8785C: the scales against the specification, and long runs of the
 // forming filters against the specified sigma (within 5 %) and PSD shape, at two altitudes and two
 // severities.
-#include "models/dryden_turbulence.h"
+#include "engine/dryden_turbulence.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "models/dryden_turbulence.h"
+#include "engine/dryden_turbulence.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
