@@ -5,6 +5,7 @@
 
 #include "apps/cli_commands.h"
 #include "apps/dataset_command.h"
+#include "apps/describe_command.h"
 #include "apps/report_command.h"
 #include "apps/sweep_commands.h"
 #include "engine/input_error.h"
@@ -47,6 +48,14 @@ int main(int argc, char** argv) {
                            "Override a value before validating (repeatable)");
 
   CLI::App* scenarios_app = app.add_subcommand("scenarios", "List the shipped scenarios");
+
+  vtr::DescribeCommand describe;
+  CLI::App* describe_app = app.add_subcommand(
+      "describe", "Every key of a model, sensor or pipeline type: unit, default, bounds, doc");
+  describe_app->add_option("type", describe.type,
+                           "Model, sensor or pipeline type (default: list every type)");
+  describe_app->add_flag("--markdown", describe.markdown,
+                         "Print the whole reference as Markdown (docs/reference.md)");
 
   vtr::PixelsOnTargetCommand pixels;
   CLI::App* pixels_app = app.add_subcommand(
@@ -117,6 +126,7 @@ int main(int argc, char** argv) {
     if (*run_app) return vtr::run_command(run, g_stop_requested);
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);
     if (*scenarios_app) return vtr::scenarios_command();
+    if (*describe_app) return vtr::describe_command(describe);
     if (*sweep_app) return vtr::sweep_command(sweep, g_stop_requested);
     if (*dataset_app) {
       std::string line = "vtr";

@@ -120,3 +120,15 @@ vtr_test(mesh_primitives_test engine/mesh_primitives_test.cc LIBS vtr_engine)
 vtr_test(collision_shape_test engine/collision_shape_test.cc LIBS vtr_engine LABELS physics)
 vtr_test(raycast_range_renderer_test engine/render/raycast_range_renderer_test.cc LIBS vtr_engine LABELS render)
 vtr_test(world_test engine/world_test.cc LIBS vtr_engine LABELS physics)
+
+# Parameters and vtr describe (issue 14).
+vtr_test(params_test engine/params_test.cc LIBS vtr_test_support)
+vtr_test(describe_command_test apps/describe_command_test.cc LIBS vtr_test_support LABELS integration)
+target_sources(describe_command_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/describe_command.cc
+                                             ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)
+add_dependencies(describe_command_test vtr)
+# docs/reference.md must be what `vtr describe --markdown` prints now.
+add_test(NAME docs_reference
+         COMMAND ${CMAKE_COMMAND} -DVTR=$<TARGET_FILE:vtr> -DDOC=${PROJECT_SOURCE_DIR}/docs/reference.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_reference.cmake)
+set_tests_properties(docs_reference PROPERTIES LABELS docs)
