@@ -35,6 +35,14 @@ YAML::Node vector_yaml(const Eigen::Vector3d& v) {
   return node;
 }
 
+// Whole numbers in full ("1000000", not "1e+06"); others in shortest round-trip form.
+std::string limit_text(double value) {
+  if (std::abs(value) < 1e15 && value == std::floor(value)) {
+    return std::to_string(static_cast<long long>(value));
+  }
+  return format_number(value);
+}
+
 std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
   out << YAML::Flow << node;
@@ -51,11 +59,11 @@ bool ParamBounds::contains(double value) const {
 
 std::string ParamBounds::text() const {
   if (min && max) {
-    return std::string(min_open ? "(" : "[") + format_number(*min) + ", " + format_number(*max) +
+    return std::string(min_open ? "(" : "[") + limit_text(*min) + ", " + limit_text(*max) +
            (max_open ? ")" : "]");
   }
-  if (min) return std::string(min_open ? "> " : ">= ") + format_number(*min);
-  if (max) return std::string(max_open ? "< " : "<= ") + format_number(*max);
+  if (min) return std::string(min_open ? "> " : ">= ") + limit_text(*min);
+  if (max) return std::string(max_open ? "< " : "<= ") + limit_text(*max);
   return "";
 }
 
@@ -117,7 +125,7 @@ void ParseVisitor::bound(const std::string& key, double value, const ParamBounds
           ? "must be a whole number in " + limit.text()
           : "must be " + std::string(limit.min && limit.max ? "within " : "") + limit.text();
   if (!unit.empty()) message += " " + unit;
-  message += ", got " + format_number(value);
+  message += ", got " + limit_text(value);
   node().child_or_null(key).fail(message);
 }
 

@@ -132,3 +132,6 @@ add_test(NAME docs_reference
          COMMAND ${CMAKE_COMMAND} -DVTR=$<TARGET_FILE:vtr> -DDOC=${PROJECT_SOURCE_DIR}/docs/reference.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_reference.cmake)
 set_tests_properties(docs_reference PROPERTIES LABELS docs)
+
+# The environment's air (issue 14).
+vtr_test(air_mass_test engine/air_mass_test.cc LIBS vtr_engine)

@@ -59,7 +59,7 @@ TEST(DescribeCommand, ListsEveryTypeUnderItsHeading) {
 TEST(DescribeCommand, FlashLidarKeysWithUnitDefaultAndBounds) {
   const std::string text = describe_type_text(test::extensions(), "flash_lidar");
   EXPECT_EQ(text.rfind("flash_lidar (sensor): 3-D flash LiDAR", 0), 0u) << text;
-  EXPECT_NE(text.find("\noutputs: lidar_frame\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\noutputs: lidar_frame, lidar_truth\n"), std::string::npos) << text;
   const std::string header = line_starting(text, "key ");
   EXPECT_EQ(words(header),
             (std::vector<std::string>{"key", "type", "unit", "default", "bounds", "doc"}))
@@ -118,7 +118,7 @@ TEST(DescribeCommand, MarkdownHasOneTablePerType) {
   const Extensions& e = test::extensions();
   EXPECT_EQ(types, e.models.names().size() + e.sensors.names().size() + e.pipelines.names().size());
   EXPECT_NE(md.find("| `noise.range_sigma_m` | number | m | `0.04` | >= 0 | "), std::string::npos);
-  EXPECT_NE(md.find("Outputs: `lidar_frame`."), std::string::npos);
+  EXPECT_NE(md.find("Outputs: `lidar_frame`, `lidar_truth`."), std::string::npos);
   EXPECT_EQ(md.back(), '\n');
   EXPECT_NE(md.substr(md.size() - 2), "\n\n");
 }

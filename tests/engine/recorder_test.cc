@@ -56,7 +56,8 @@ record: {truth_rate_hz: 100}
   EXPECT_EQ(
       header,
       "t_s,ball.x_m,ball.y_m,ball.z_m,ball.qw,ball.qx,ball.qy,ball.qz,ball.vx_mps,ball.vy_mps,"
-      "ball.vz_mps");  // the static floor is not a moving body and has no columns
+      "ball.vz_mps,air.u_mps,air.v_mps,air.w_mps");  // the static floor is not a moving body and
+                                                     // has no columns
   int rows = 0;
   std::string last;
   while (std::getline(csv, row)) {

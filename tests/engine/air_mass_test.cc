@@ -1,0 +1,96 @@
+// The environment's air mass (engine/air_mass.h) against ISA tables, the frame kinematics and the
+// MIL-F-8785C low-altitude Dryden intensities computed here by hand.
+#include "engine/air_mass.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/input_error.h"
+
+namespace vtr {
+namespace {
+
+EnvironmentSpec still_air() {
+  return EnvironmentSpec{};
+}
+
+TEST(AirMass, StillGroundAirIsSeaLevelIsaAtRest) {
+  AirMass air(still_air(), 1, 0.01);
+  air.step();
+  EXPECT_EQ(air.velocity_W_mps({3, 4, 5}), Eigen::Vector3d::Zero());
+  EXPECT_NEAR(air.properties({0, 0, 0}).density_kgpm3, 1.225, 1e-3);
+  EXPECT_NEAR(air.properties({0, 0, 0}).temperature_k, 288.15, 1e-9);
+}
+
+TEST(AirMass, SteadyWindIsTheAirVelocityEverywhere) {
+  EnvironmentSpec e;
+  e.wind.velocity_mps = {4.0, -2.0, 0.5};
+  AirMass air(e, 1, 0.01);
+  for (int i = 0; i < 10; ++i) air.step();
+  EXPECT_EQ(air.velocity_W_mps({0, 0, 0}), e.wind.velocity_mps);
+  EXPECT_EQ(air.velocity_W_mps({100, -50, 20}), e.wind.velocity_mps);
+  EXPECT_EQ(air.gust_W_mps(), Eigen::Vector3d::Zero());
+  EXPECT_NEAR(air.airspeed_mps(), std::sqrt(16.0 + 4.0 + 0.25), 1e-12);
+}
+
+TEST(AirMass, AFlyingFrameSeesTheAirStreamPastAtItsAirspeed) {
+  EnvironmentSpec e;
+  e.wind.velocity_mps = {0.0, 5.0, 0.0};
+  AirMass air(e, 1, 0.01);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  air.set_frame_motion(3000.0, 120.0 * R.col(0), R);
+  const Eigen::Vector3d expected = Eigen::Vector3d(0, 5, 0) - 120.0 * R.col(0);
+  EXPECT_NEAR((air.velocity_W_mps({0, 0, 0}) - expected).norm(), 0.0, 1e-12);
+  // 1976 US Standard Atmosphere at 3000 m (geopotential): 0.90925 kg/m^3, 268.65 K.
+  EXPECT_NEAR(air.properties({0, 0, 0}).density_kgpm3, 0.90925, 1e-3);
+  EXPECT_NEAR(air.properties({0, 0, 0}).temperature_k, 268.65, 1e-6);
+}
+
+TEST(AirMass, DrydenNeedsAMeanAirspeed) {
+  EnvironmentSpec e;
+  e.turbulence.model = "dryden";
+  AirMass air(e, 1, 0.01);
+  EXPECT_THROW(air.step(), RunFailure);
+}
+
+TEST(AirMass, GroundDrydenGustHasTheLowAltitudeIntensities) {
+  // Light turbulence, wind 10 m/s along +x, height floored at 10 ft by the low-altitude model:
+  // sigma_w = 0.1 W20 (W20 = 15 kt), sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4 with h
+  // in feet (MIL-F-8785C, para. 3.7.2.3).
+  EnvironmentSpec e;
+  e.wind.velocity_mps = {10.0, 0.0, 0.0};
+  e.turbulence.model = "dryden";
+  AirMass air(e, 7, 0.01);
+  const double h_ft = 3.0 / 0.3048;
+  const double sigma_w = 0.1 * 15.0 * 0.514444;
+  const double sigma_uv = sigma_w / std::pow(0.177 + 0.000823 * h_ft, 0.4);
+  Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
+  const int n = 200000;  // 2000 s: about 440 correlation times of the u component
+  for (int i = 0; i < n; ++i) {
+    air.step();
+    sum_sq += air.gust_W_mps().cwiseAbs2();
+    EXPECT_EQ(air.velocity_W_mps({0, 0, 0}), e.wind.velocity_mps + air.gust_W_mps());
+  }
+  const Eigen::Vector3d rms = (sum_sq / n).cwiseSqrt();
+  EXPECT_NEAR(rms.x(), sigma_uv, 0.1 * sigma_uv);  // u along the mean wind
+  EXPECT_NEAR(rms.y(), sigma_uv, 0.1 * sigma_uv);
+  EXPECT_NEAR(rms.z(), sigma_w, 0.1 * sigma_w);
+}
+
+TEST(AirMass, SameSeedSameGust) {
+  EnvironmentSpec e;
+  e.wind.velocity_mps = {8.0, 0.0, 0.0};
+  e.turbulence.model = "dryden";
+  AirMass a(e, 3, 0.01), b(e, 3, 0.01), c(e, 4, 0.01);
+  for (int i = 0; i < 100; ++i) {
+    a.step();
+    b.step();
+    c.step();
+  }
+  EXPECT_EQ(a.gust_W_mps(), b.gust_W_mps());
+  EXPECT_NE(a.gust_W_mps(), c.gust_W_mps());
+}
+
+}  // namespace
+}  // namespace vtr
