@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(vtr_test_support STATIC test_support.cc)
+add_library(vtr_test_support STATIC test_support.cc sensors/laser_range_finder.cc)
 target_include_directories(vtr_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models vtr_sensors vtr_pipelines GTest::gtest)
 target_compile_definitions(vtr_test_support PUBLIC
@@ -135,3 +135,4 @@ set_tests_properties(docs_reference PROPERTIES LABELS docs)
 
 # The environment's air (issue 14).
 vtr_test(air_mass_test engine/air_mass_test.cc LIBS vtr_engine)
+vtr_test(laser_range_finder_test sensors/laser_range_finder_test.cc LIBS vtr_test_support LABELS render)

@@ -12,6 +12,7 @@
 #include "models/builtin_models.h"
 #include "pipelines/builtin_pipelines.h"
 #include "sensors/builtin_sensors.h"
+#include "tests/sensors/laser_range_finder.h"
 
 namespace vtr::test {
 
@@ -21,6 +22,7 @@ const Extensions& extensions() {
     register_builtin_models(e);
     register_builtin_sensors(e);
     register_builtin_pipelines(e);
+    register_laser_range_finder(e);  // a test-only sensor
     return e;
   }();
   return all;

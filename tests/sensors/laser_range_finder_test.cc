@@ -1,0 +1,124 @@
+// The test-only laser range finder (tests/sensors/laser_range_finder.h): its range to a wall
+// against the geometry, read through the typed output port, and the validation of a pipeline
+// wired to a sensor without the outputs it needs.
+#include "tests/sensors/laser_range_finder.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/runner.h"
+#include "tests/test_support.h"
+
+namespace vtr {
+namespace {
+
+// A wall whose near face is at x = 5 m; the finder, 0.2 m ahead of its post at the origin (outside
+// the post), looks along +x, 1 m up.
+const char* kScenario = R"(
+name: lrf
+duration_s: 1.0
+physics: {dt_s: 0.01}
+entities:
+  - name: post
+    shape: {box: {size_m: [0.2, 0.2, 0.2]}}
+    pose: {xyz_m: [0, 0, 1]}
+  - name: wall
+    shape: {box: {size_m: [1.0, 10.0, 10.0]}}
+    pose: {xyz_m: [5.5, 0, 1]}
+sensors:
+  - name: lrf
+    type: laser_range_finder
+    mount: {entity: post, xyz_m: [0.2, 0, 0]}
+    rate_hz: 10
+)";
+
+// Keeps every reading it sees through the typed port.
+class ReadingLog final : public SimPipeline {
+ public:
+  explicit ReadingLog(const SimSensor& sensor)
+      : reading_(sensor.outputs().latest<RangeReading>()), sensor_(sensor) {}
+  const std::string& name() const override { return name_; }
+  void after_step(World&) override {
+    if (sensor_.frame_count() != seen_) {
+      seen_ = sensor_.frame_count();
+      readings.push_back(*reading_);
+    }
+  }
+  bool finished() const override { return false; }
+  nlohmann::json finish(const World&) override { return nlohmann::json::object(); }
+  std::vector<RangeReading> readings;
+
+ private:
+  std::string name_ = "log";
+  const RangeReading* reading_;
+  const SimSensor& sensor_;
+  std::uint64_t seen_ = 0;
+};
+
+TEST(LaserRangeFinder, RangeToAWallThroughTheTypedPort) {
+  const Scenario s = test::load_text(kScenario);
+  ASSERT_EQ(s.sensors[0].outputs, std::vector<std::string>{"range_reading"});
+  RunOptions options;
+  options.run_dir = test::make_temp_dir("lrf");
+  ReadingLog* log = nullptr;
+  options.extra_pipelines = [&](World&, const PipelineRuntime& runtime) {
+    std::vector<std::unique_ptr<SimPipeline>> out;
+    const SimSensor* sensor = runtime.find_sensor("lrf");
+    EXPECT_NE(sensor, nullptr);
+    EXPECT_EQ(sensor->outputs().latest<FlashLidarFrame>(), nullptr);  // not its kind
+    auto pipeline = std::make_unique<ReadingLog>(*sensor);
+    log = pipeline.get();
+    out.push_back(std::move(pipeline));
+    return out;
+  };
+  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  ASSERT_NE(log, nullptr);
+  ASSERT_EQ(log->readings.size(), 11u);  // t = 0, 0.1, ..., 1.0
+  for (const RangeReading& r : log->readings) {
+    ASSERT_TRUE(r.valid);
+    EXPECT_NEAR(r.true_range_m, 4.8, 1e-3);  // wall face 5 m, mount 0.2 m ahead of the post
+    EXPECT_EQ(r.range_m, r.true_range_m);    // sigma_m 0
+  }
+  EXPECT_EQ(log->readings.back().sequence, 10u);
+}
+
+TEST(LaserRangeFinder, KeysAreDescribed) {
+  const ComponentType* type = test::extensions().sensors.find("laser_range_finder");
+  ASSERT_NE(type, nullptr);
+  const std::vector<ParamRow> rows = type->describe();
+  ASSERT_EQ(rows.size(), 7u);  // mount group + 3 mount keys + 3
+  EXPECT_EQ(rows[4].key, "rate_hz");
+  EXPECT_EQ(rows[4].unit, "Hz");
+  EXPECT_EQ(rows[4].bounds, "> 0");
+}
+
+TEST(LaserRangeFinder, APipelineNeedingLidarFramesIsRejectedAtItsSensorKey) {
+  const std::string yaml = std::string(kScenario) + R"(
+  - name: robot
+    model: ground_robot
+  - name: drogue
+    model: mock_drogue
+pipelines:
+  - name: gt
+    type: drogue_ground_test
+    sensor: lrf
+    robot: robot
+    drogue: drogue
+)";
+  // Entities must come before sensors in the document order only for references; move them.
+  std::string text = yaml;
+  const std::string robots =
+      "  - name: robot\n    model: ground_robot\n  - name: drogue\n"
+      "    model: mock_drogue\n";
+  text.erase(text.find(robots), robots.size());
+  text.insert(text.find("sensors:"), robots);
+  const std::string m = test::load_error(text);
+  EXPECT_NE(m.find("test.yaml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("pipelines.gt.sensor: sensor 'lrf' (type laser_range_finder) does not publish "
+                   "'lidar_frame' output"),
+            std::string::npos)
+      << m;
+}
+
+}  // namespace
+}  // namespace vtr
