@@ -136,3 +136,5 @@ set_tests_properties(docs_reference PROPERTIES LABELS docs)
 # The environment's air (issue 14).
 vtr_test(air_mass_test engine/air_mass_test.cc LIBS vtr_engine)
 vtr_test(laser_range_finder_test sensors/laser_range_finder_test.cc LIBS vtr_test_support LABELS render)
+vtr_test(flash_lidar_params_test sensors/flash_lidar_params_test.cc LIBS vtr_test_support)
+vtr_test(pixel_ray_test interfaces/pixel_ray_test.cc LIBS vtr_interfaces)
