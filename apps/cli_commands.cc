@@ -13,7 +13,7 @@
 #include "engine/input_error.h"
 #include "engine/runner.h"
 #include "engine/shipped_scenarios.h"
-#include "sensors/pixels_on_target.h"
+#include "pipelines/pixels_on_target.h"
 
 namespace vtr {
 namespace {

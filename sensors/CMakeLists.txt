@@ -6,6 +6,5 @@ vtr_library(vtr_sensors
   flash_lidar_params.cc
   flash_lidar_sensor.cc
   lidar_frame_io.cc
-  pixels_on_target.cc
   sensor_mount.cc)
 target_link_libraries(vtr_sensors PUBLIC vtr_interfaces vtr_engine Eigen3::Eigen PRIVATE vtr_plot ${STB_LIBRARY})

@@ -64,7 +64,7 @@ vtr_test(mesh_closure_test engine/render/mesh_closure_test.cc LIBS vtr_engine LA
 vtr_test(flash_lidar_model_test sensors/flash_lidar_model_test.cc LIBS vtr_sensors)
 vtr_test(lidar_frame_io_test sensors/lidar_frame_io_test.cc LIBS vtr_sensors)
 vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_test_support LABELS render)
-vtr_test(pixels_on_target_test sensors/pixels_on_target_test.cc LIBS vtr_test_support LABELS render)
+vtr_test(pixels_on_target_test pipelines/pixels_on_target_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(lens_distortion_test interfaces/lens_distortion_test.cc LIBS vtr_interfaces)
 add_dependencies(flash_lidar_sensor_test vtr)
 vtr_test(peregrine_codec_test interfaces/peregrine_codec_test.cc LIBS vtr_interfaces)

@@ -1,4 +1,4 @@
-#include "sensors/pixels_on_target.h"
+#include "pipelines/pixels_on_target.h"
 
 #include <cmath>
 #include <filesystem>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sensors/pixels_on_target.h"
+#include "pipelines/pixels_on_target.h"
 #include "tests/test_support.h"
 
 namespace vtr {
