@@ -9,6 +9,7 @@
 #include "engine/number_format.h"
 #include "engine/scenario.h"
 #include "engine/scenario_loader.h"
+#include "engine/scenario_writer.h"
 
 namespace vtr {
 namespace {
@@ -22,17 +23,6 @@ std::string joined(const std::vector<std::string>& items, const char* separator)
 std::string vector_text(const Eigen::Vector3d& v) {
   return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) +
          "]";
-}
-
-YAML::Node number_yaml(double value) {
-  return YAML::Node(format_number(value));
-}
-
-YAML::Node vector_yaml(const Eigen::Vector3d& v) {
-  YAML::Node node(YAML::NodeType::Sequence);
-  for (int i = 0; i < 3; ++i) node.push_back(format_number(v[i]));
-  node.SetStyle(YAML::EmitterStyle::Flow);
-  return node;
 }
 
 // Whole numbers in full ("1000000", not "1e+06"); others in shortest round-trip form.
@@ -236,13 +226,13 @@ void ParseVisitor::finish() const {
 EmitVisitor::EmitVisitor() : nodes_{YAML::Node(YAML::NodeType::Map)} {}
 
 ParamCheck EmitVisitor::number(const char* key, double& value, const char* unit, const char*) {
-  nodes_.back()[key] = number_yaml(value);
+  nodes_.back()[key] = number_node(value);
   return ParamCheck(nullptr, key, value, unit, false);
 }
 
 ParamCheck EmitVisitor::optional_number(const char* key, std::optional<double>& value,
                                         const char* unit, const char*) {
-  if (value) nodes_.back()[key] = number_yaml(*value);
+  if (value) nodes_.back()[key] = number_node(*value);
   return ParamCheck(nullptr, key, 0.0, unit, false);
 }
 
@@ -261,7 +251,7 @@ void EmitVisitor::text(const char* key, std::string& value, const char*) {
 }
 
 void EmitVisitor::vector3(const char* key, Eigen::Vector3d& value, const char*, const char*) {
-  nodes_.back()[key] = vector_yaml(value);
+  nodes_.back()[key] = vector_node(value);
 }
 
 void EmitVisitor::choice(const char* key, std::string& value, const std::vector<std::string>&,

@@ -25,12 +25,7 @@ void visit_params(ParamVisitor& v, Ma3DrogueParams& p) {
   v.material("ring_material", p.ring_material, "the canopy ring band");
   v.material("canopy_material", p.canopy_material, "the canopy fabric");
   v.material("centre_body_material", p.centre_body_material, "the centre body (coupling)");
-  v.number("motion_amplitude_m", p.motion_amplitude_m, "m",
-           "plane movement amplitude A (seed 000 Table 1); 0 = still")
-      .at_least(0);
-  v.number("motion_rate_hz", p.motion_rate_hz, "Hz", "plane movement rate f").at_least(0);
-  v.flag("motion_random_phase", p.motion_random_phase,
-         "start the movement at phases drawn from the run seed");
+  visit_plane_movement_params(v, p.motion_amplitude_m, p.motion_rate_hz, p.motion_random_phase);
 }
 
 namespace {

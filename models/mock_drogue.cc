@@ -40,12 +40,7 @@ void visit_params(ParamVisitor& v, MockDrogueParams& p) {
             "each tape ring needs a hole: 2 * tape_width_m < inner_ring_diameter_m");
   v.material("tape_material", p.tape_material, "material of the tape rings");
   v.material("rod_material", p.rod_material, "material of the rods");
-  v.number("motion_amplitude_m", p.motion_amplitude_m, "m",
-           "plane movement amplitude A (seed 000 Table 1); 0 = still")
-      .at_least(0);
-  v.number("motion_rate_hz", p.motion_rate_hz, "Hz", "plane movement rate f").at_least(0);
-  v.flag("motion_random_phase", p.motion_random_phase,
-         "start the movement at phases drawn from the run seed");
+  visit_plane_movement_params(v, p.motion_amplitude_m, p.motion_rate_hz, p.motion_random_phase);
 }
 
 namespace {

@@ -21,4 +21,14 @@ MotionSpec plane_movement(double amplitude_m, double rate_hz, bool random_phase,
   return motion;
 }
 
+void visit_plane_movement_params(ParamVisitor& v, double& amplitude_m, double& rate_hz,
+                                 bool& random_phase) {
+  v.number("motion_amplitude_m", amplitude_m, "m",
+           "plane movement amplitude A (seed 000 Table 1); 0 = still")
+      .at_least(0);
+  v.number("motion_rate_hz", rate_hz, "Hz", "plane movement rate f").at_least(0);
+  v.flag("motion_random_phase", random_phase,
+         "start the movement at phases drawn from the run seed");
+}
+
 }  // namespace vtr

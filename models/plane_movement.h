@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/params.h"
 #include "engine/scenario.h"
 
 namespace vtr {
@@ -15,5 +16,10 @@ namespace vtr {
 /// so each seed moves the drogue differently ("randomly moves", Table 1).
 MotionSpec plane_movement(double amplitude_m, double rate_hz, bool random_phase = false,
                           std::uint64_t seed = 0, const std::string& entity = "");
+
+/// Declares the three plane-movement keys a drogue model takes (motion_amplitude_m,
+/// motion_rate_hz, motion_random_phase) into its visit_params.
+void visit_plane_movement_params(ParamVisitor& v, double& amplitude_m, double& rate_hz,
+                                 bool& random_phase);
 
 }  // namespace vtr

@@ -36,7 +36,8 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
   mount_.p_BM_m = params_.mount_xyz_m;
   mount_.R_BM = quaternion_from_rpy_deg(params_.mount_rpy_deg);
   stride_ = std::llround(1.0 / (params_.rate_hz * runtime.scenario.physics.dt_s));
-  view_ = runtime.add_render_view({geometry_.render, kRangeSensorChannels});
+  render_jobs_ = {{runtime.add_render_view({geometry_.render, kRangeSensorChannels}),
+                   Eigen::Isometry3d::Identity(), &rendered_}};
   for (const auto& material_name : runtime.material_names) {
     const MaterialSpec& m = runtime.scenario.materials.at(material_name);
     materials_.push_back({m.reflectivity, m.retroreflective});
@@ -60,7 +61,8 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
 
 void FlashLidarSensor::capture(const World& world) {
   const Eigen::Isometry3d X_WS = optical_pose_in_world(world.state(body_).pose(), mount_);
-  runtime_.render_views(world, {{view_, X_WS, &rendered_}});
+  render_jobs_[0].X_WC = X_WS;
+  runtime_.render_views(world, render_jobs_);
   lidar_ideal_stage(rendered_, geometry_, params_, materials_, extinction_per_m_, amplitude_,
                     truth_);
   lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, truth_, frame_);

@@ -51,7 +51,7 @@ class FlashLidarSensor final : public SimSensor {
   std::size_t body_ = 0;
   std::int64_t stride_ = 1;
   SensorRuntime& runtime_;
-  std::size_t view_ = 0;
+  std::vector<RenderViewJob> render_jobs_;  // the one view, its pose set per frame
   std::vector<LidarMaterial> materials_;
   double extinction_per_m_ = 0.0;
   RandomStream noise_stream_;
