@@ -8,7 +8,9 @@
 # Hashed per run: truth.csv, events.jsonl, estimates.csv, hose.csv and every file under frames/.
 # CSV files are hashed without the columns whose header starts with "air." (the recorded gust,
 # added after the goldens were taken), so the goldens hold the columns that existed before.
-# Sweeps: results.csv without the wall-clock columns (wall_time_s, real_time_factor).
+# Sweeps: results.csv without the wall-clock columns (wall_time_s, real_time_factor), run from a
+# copy of scenarios/ so the run ids (which hash the sweep's relative scenario path) do not
+# depend on where the checkout is.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-}
@@ -42,16 +44,31 @@ runs=(
   "mesh_drop full"
 )
 
+# awk program that prints a CSV file without the columns whose header matches DROP (a regex).
+# Quoted fields (JSON values in results.csv) may hold commas; they are split as RFC 4180 says.
+csv_without='
+  function split_csv(line, field,   n, i, c, quoted, cur) {
+    if (index(line, "\"") == 0) return split(line, field, ",")
+    n = 0; cur = ""; quoted = 0
+    for (i = 1; i <= length(line); ++i) {
+      c = substr(line, i, 1)
+      if (c == "\"") quoted = !quoted
+      if (c == "," && !quoted) { field[++n] = cur; cur = "" } else cur = cur c
+    }
+    field[++n] = cur
+    return n
+  }
+  { n = split_csv($0, field)
+    if (NR == 1) for (i = 1; i <= n; ++i) keep[i] = (field[i] !~ drop)
+    line = ""; sep = ""
+    for (i = 1; i <= n; ++i) if (!(i in keep) || keep[i]) { line = line sep field[i]; sep = "," }
+    print line }'
+
 # Prints the SHA-256 of a file; CSV files without their "air.*" columns.
 hash_file() {
   local file=$1
   case "$file" in
-    *.csv)
-      awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i !~ /^air\./) }
-               { line = ""; sep = ""
-                 for (i = 1; i <= NF; ++i) if (keep[i]) { line = line sep $i; sep = "," }
-                 print line }' "$file" | sha256sum | cut -d' ' -f1
-      ;;
+    *.csv) awk -v drop='^air[.]' "$csv_without" "$file" | sha256sum | cut -d' ' -f1 ;;
     *) sha256sum "$file" | cut -d' ' -f1 ;;
   esac
 }
@@ -69,13 +86,9 @@ hash_run() {
   fi
 }
 
-# Prints the hash of a sweep's results.csv without the wall-clock column.
+# Prints the hash of a sweep's results.csv without the wall-clock columns.
 hash_results() {
-  local file=$1
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i != "wall_time_s" && $i != "real_time_factor") }
-           { line = ""; sep = ""
-             for (i = 1; i <= NF; ++i) if (keep[i]) { line = line sep $i; sep = "," }
-             print line }' "$file" | sha256sum | cut -d' ' -f1
+  awk -v drop='^(wall_time_s|real_time_factor)$' "$csv_without" "$1" | sha256sum | cut -d' ' -f1
 }
 
 out="$work/outputs.sha256"
@@ -90,16 +103,17 @@ for entry in "${runs[@]}"; do
 done
 
 # Sweeps: the hose trail sweep as shipped; the ground-test grid with one seed and 20 s runs.
-sweep_dir="$here/scenarios/sweeps"
-cp "$sweep_dir/hose_trail_airspeed.yaml" "$work/hose_trail_airspeed.yaml"
-sed -e "s|^scenario: \.\./|scenario: $here/scenarios/|" -i "$work/hose_trail_airspeed.yaml"
-sed -e "s|^scenario: \.\./|scenario: $here/scenarios/|" \
-  -e 's|^set: {duration_s: 120,|set: {duration_s: 20,|' -e 's|^seeds: 5|seeds: 1|' \
-  "$sweep_dir/ground_test_fov_noise.yaml" >"$work/ground_test_fov_noise.yaml"
+# They run from a copy of scenarios/ so that the sweep files keep their relative "scenario:"
+# path: the run id hashes that path, and an absolute one would tie the goldens to a checkout.
+rm -rf "$work/scenarios"
+cp -r "$here/scenarios" "$work/scenarios"
+sweep_dir="$work/scenarios/sweeps"
+sed -e 's|^set: {duration_s: 120,|set: {duration_s: 20,|' -e 's|^seeds: 5|seeds: 1|' \
+  -i "$sweep_dir/ground_test_fov_noise.yaml"
 for sweep in hose_trail_airspeed ground_test_fov_noise; do
   echo "golden: sweep $sweep" >&2
   rm -rf "$work/sweeps/$sweep"
-  "$vtr" sweep "$work/$sweep.yaml" --out "$work/sweeps/$sweep" --jobs "$(nproc)" >/dev/null
+  "$vtr" sweep "$sweep_dir/$sweep.yaml" --out "$work/sweeps/$sweep" --jobs "$(nproc)" >/dev/null
   echo "$(hash_results "$work/sweeps/$sweep/results.csv")  sweep/$sweep/results.csv" >>"$out"
 done
 
