@@ -38,6 +38,7 @@ vtr_library(vtr_engine
   scenario_writer.cc
   shipped_scenarios.cc
   spawn.cc
+  warning_log.cc
   world.cc
   world_render_scene.cc
   yaml_json.cc

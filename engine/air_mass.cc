@@ -1,6 +1,7 @@
 #include "engine/air_mass.h"
 
 #include "engine/input_error.h"
+#include "engine/number_format.h"
 
 namespace vtr {
 namespace {
@@ -41,7 +42,7 @@ void AirMass::set_frame_motion(double altitude_m, const Eigen::Vector3d& v_frame
   R_WF_ = R_WF;
 }
 
-void AirMass::step() {
+void AirMass::step(WarningLog& warnings) {
   if (environment_.turbulence.model != "dryden") return;
   if (!turbulence_) {
     const double airspeed = airspeed_mps();
@@ -51,6 +52,13 @@ void AirMass::step() {
           "zero here; give environment.wind.velocity_mps or fly a tanker");
     }
     R_WG_ = R_WF_ ? *R_WF_ : axes_along(wind_W_mps_ - v_frame_W_mps_);
+    if (altitude_m_ < kDrydenMinAltitude_m) {
+      warnings.warn(warning_kind::kValueClamped,
+                    "environment.turbulence: the Dryden scales are defined from " +
+                        format_number(kDrydenMinAltitude_m) + " m up; altitude " +
+                        format_number(altitude_m_) + " m is taken as " +
+                        format_number(kDrydenMinAltitude_m) + " m");
+    }
     turbulence_ = std::make_unique<DrydenGust>(
         dryden_scales(altitude_m_, severity_of(environment_.turbulence.severity)), airspeed,
         step_s_, seed_, "turbulence");

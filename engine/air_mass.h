@@ -16,6 +16,7 @@
 #include "engine/atmosphere.h"
 #include "engine/dryden_turbulence.h"
 #include "engine/scenario.h"
+#include "engine/warning_log.h"
 
 namespace vtr {
 
@@ -34,7 +35,7 @@ class AirMass {
 
   /// Advances the turbulence by one substep (no-op without turbulence). Throws RunFailure when
   /// Dryden turbulence has no mean airspeed to be carried by.
-  void step();
+  void step(WarningLog& warnings);
 
   /// Air velocity in W at p_W and the current time, m/s: wind + gust - v_frame. The field is
   /// uniform over the range (the Dryden model is a point model), so p_W does not change it.

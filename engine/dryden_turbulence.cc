@@ -69,7 +69,7 @@ const char* turbulence_severity_name(TurbulenceSeverity severity) {
 }
 
 DrydenScales dryden_scales(double altitude_m, TurbulenceSeverity severity) {
-  const double h_ft = std::max(altitude_m, 3.0) / kFoot;
+  const double h_ft = std::max(altitude_m, kDrydenMinAltitude_m) / kFoot;
   if (h_ft <= 1000.0) return low_altitude_ft(h_ft, severity);
   if (h_ft >= 2000.0) return high_altitude_ft(h_ft, severity);
   const DrydenScales lo = low_altitude_ft(1000.0, severity);

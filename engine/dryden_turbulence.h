@@ -24,6 +24,9 @@ struct DrydenScales {
   Eigen::Vector3d length_m = Eigen::Vector3d::Ones();   ///< L_u, L_v, L_w, metres
 };
 
+/// Lowest altitude the MIL-F-8785C low-altitude scales are defined at (10 ft), metres.
+inline constexpr double kDrydenMinAltitude_m = 3.0;  // 10 ft is 3.048 m; 3 m kept
+
 /// MIL-F-8785C scales at `altitude_m` (above ground; >= 3 m, the low-altitude model's 10 ft
 /// floor). Below 1000 ft the low-altitude model (L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2,
 /// sigma_w = 0.1 W20, sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4); above 2000 ft

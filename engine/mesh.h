@@ -13,6 +13,7 @@ namespace vtr {
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions_m;             ///< vertex positions, metres
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise vertex indices
+  std::vector<std::string> load_warnings;  ///< what the loader reported but could read past
 
   /// Axis-aligned lower bound of the vertices, metres; zero for an empty mesh.
   Eigen::Vector3f bounds_min() const {

@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -128,6 +130,20 @@ class AccessorReader {
   std::size_t stride_ = 0;
 };
 
+// Appends each non-empty line of `text` to `out`, prefixed.
+void append_lines(const std::string& text, const std::string& prefix,
+                  std::vector<std::string>& out) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (!line.empty()) out.push_back(prefix + line);
+    start = end + 1;
+  }
+}
+
 // glTF (y up, z front) -> vtr body axes (z up, x forward): a proper rotation (cyclic permutation).
 Eigen::Matrix4d gltf_to_vtr_axes() {
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
@@ -151,9 +167,18 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
       mesh_error(path, key_path, "glTF node refers to a missing mesh");
     for (const tinygltf::Primitive& primitive :
          model.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
-      if (primitive.mode != TINYGLTF_MODE_TRIANGLES) continue;
+      const std::string which = "glTF mesh " + std::to_string(node.mesh) + ": ";
+      if (primitive.mode != TINYGLTF_MODE_TRIANGLES) {
+        out.load_warnings.push_back(which + "a primitive of mode " +
+                                    std::to_string(primitive.mode) +
+                                    " (not TRIANGLES, 4) was skipped");
+        continue;
+      }
       const auto position = primitive.attributes.find("POSITION");
-      if (position == primitive.attributes.end()) continue;
+      if (position == primitive.attributes.end()) {
+        out.load_warnings.push_back(which + "a primitive without POSITION was skipped");
+        continue;
+      }
       AccessorReader positions(model, position->second, path, key_path);
       if (positions.components() != 3) mesh_error(path, key_path, "glTF POSITION must be VEC3");
       const auto base = static_cast<std::uint32_t>(out.positions_m.size());
@@ -196,6 +221,7 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
                          : loader.LoadASCIIFromFile(&model, &error, &warning, path);
   if (!ok) mesh_error(path, key_path, "cannot read glTF: " + (error.empty() ? warning : error));
   TriangleMesh mesh;
+  append_lines(warning, "glTF: ", mesh.load_warnings);
   const Eigen::Matrix4d root = gltf_to_vtr_axes();
   std::vector<int> roots;
   if (!model.scenes.empty()) {
@@ -210,7 +236,33 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
   return mesh;
 }
 
+// Collects assimp's warnings and errors while one file is read (assimp logs through a global
+// logger; vtr reads meshes on one thread).
+class AssimpWarnings : public Assimp::LogStream {
+ public:
+  explicit AssimpWarnings(std::vector<std::string>& out) : out_(out) {}
+  void write(const char* message) override { append_lines(message, "assimp: ", out_); }
+
+ private:
+  std::vector<std::string>& out_;
+};
+
+// Installs an AssimpWarnings logger for its lifetime.
+class ScopedAssimpLog {
+ public:
+  explicit ScopedAssimpLog(std::vector<std::string>& out) {
+    Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
+    Assimp::DefaultLogger::get()->attachStream(new AssimpWarnings(out),
+                                               Assimp::Logger::Warn | Assimp::Logger::Err);
+  }
+  ~ScopedAssimpLog() { Assimp::DefaultLogger::kill(); }
+  ScopedAssimpLog(const ScopedAssimpLog&) = delete;
+  ScopedAssimpLog& operator=(const ScopedAssimpLog&) = delete;
+};
+
 TriangleMesh load_with_assimp(const std::string& path, const std::string& key_path) {
+  TriangleMesh mesh;
+  const ScopedAssimpLog log(mesh.load_warnings);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -219,7 +271,7 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
                                   aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr)
     mesh_error(path, key_path, std::string("cannot read mesh: ") + importer.GetErrorString());
-  TriangleMesh mesh;
+  std::size_t skipped_faces = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
     if (!(part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
@@ -230,10 +282,17 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
-      if (face.mNumIndices != 3) continue;
+      if (face.mNumIndices != 3) {
+        ++skipped_faces;
+        continue;
+      }
       mesh.triangles.push_back(
           {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
+  }
+  if (skipped_faces > 0) {
+    mesh.load_warnings.push_back(std::to_string(skipped_faces) +
+                                 " faces that are not triangles were skipped");
   }
   return mesh;
 }

@@ -73,6 +73,7 @@ void RunRecorder::finish(const RunSummary& summary) {
   j["message"] = summary.message;
   j["metrics"] = summary.metrics;
   j["frames"] = summary.frames;
+  j["warnings"] = summary.warnings;
   write_file_atomic(run_dir_ + "/summary.json", j.dump(2) + "\n");
 }
 

@@ -15,13 +15,14 @@ namespace vtr {
 
 /// What summary.json reports about a finished (or failed) run.
 struct RunSummary {
-  std::string outcome = "ok";                         ///< "ok", "error" or "interrupted"
-  std::string message;                                ///< why it is not ok; empty when ok
-  double sim_time_s = 0.0;                            ///< simulated seconds
-  double wall_time_s = 0.0;                           ///< wall-clock seconds (not deterministic)
-  std::int64_t steps = 0;                             ///< physics steps taken
-  nlohmann::json metrics = nlohmann::json::object();  ///< scenario metrics
-  nlohmann::json frames = nlohmann::json::object();   ///< frames written per sensor
+  std::string outcome = "ok";                          ///< "ok", "error" or "interrupted"
+  std::string message;                                 ///< why it is not ok; empty when ok
+  double sim_time_s = 0.0;                             ///< simulated seconds
+  double wall_time_s = 0.0;                            ///< wall-clock seconds (not deterministic)
+  std::int64_t steps = 0;                              ///< physics steps taken
+  nlohmann::json metrics = nlohmann::json::object();   ///< scenario metrics
+  nlohmann::json frames = nlohmann::json::object();    ///< frames written per sensor
+  nlohmann::json warnings = nlohmann::json::object();  ///< warnings counted per kind
 };
 
 /// Writes one run directory. Every file is complete under its final name or absent:

@@ -67,7 +67,7 @@ nlohmann::json world_metrics(const World& world) {
 // The run's sensors and the renderer they share (created only when a sensor asks for it).
 class SensorSet {
  public:
-  SensorSet(const Scenario& scenario, const Extensions& extensions, const World& world,
+  SensorSet(const Scenario& scenario, const Extensions& extensions, World& world,
             const RunOptions& options)
       : runtime_{scenario, options.run_dir, {}, {}, {}} {
     for (const auto& [name, unused] : scenario.materials) runtime_.material_names.push_back(name);
@@ -91,12 +91,31 @@ class SensorSet {
     for (const SensorSpec& spec : scenario.sensors) {
       sensors_.push_back(extensions.sensors.find(spec.type)->create_sensor(spec, world, runtime_));
     }
+    skipped_.assign(sensors_.size(), 0);
   }
 
-  // Captures every sensor due at the world's current step.
-  void capture_due(const World& world) {
-    for (auto& sensor : sensors_) {
-      if (world.step_index() % sensor->stride_steps() == 0) sensor->capture(world);
+  // Captures every sensor due at the world's current step, and counts the frames a sensor's
+  // period asked for by now that it did not take (a period that is not a whole number of steps).
+  void capture_due(World& world) {
+    for (std::size_t i = 0; i < sensors_.size(); ++i) {
+      SimSensor& sensor = *sensors_[i];
+      if (world.step_index() % sensor.stride_steps() != 0) continue;
+      sensor.capture(world);
+      const auto asked =
+          static_cast<std::int64_t>(std::floor(world.time_s() / sensor.period_s() + 1e-6) + 1);
+      const std::int64_t missed =
+          asked - static_cast<std::int64_t>(sensor.frame_count()) - skipped_[i];
+      if (missed > 0) {
+        skipped_[i] += missed;
+        world.warnings().warn(
+            warning_kind::kFrameSkipped, missed,
+            "sensor '" + sensor.name() + "' asked for a frame every " +
+                format_number(sensor.period_s()) + " s but captures every " +
+                std::to_string(sensor.stride_steps()) + " steps (" +
+                format_number(static_cast<double>(sensor.stride_steps()) * world.dt_s()) +
+                " s): " + std::to_string(missed) +
+                " frame(s) missed by t = " + format_number(world.time_s()) + " s");
+      }
     }
   }
 
@@ -120,6 +139,7 @@ class SensorSet {
   std::unique_ptr<RangeRenderer> renderer_;
   std::unique_ptr<WorldRenderScene> scene_;
   std::vector<std::unique_ptr<SimSensor>> sensors_;
+  std::vector<std::int64_t> skipped_;  // frames counted as skipped, per sensor
 };
 
 // The run's pipelines, stepped after the sensors.
@@ -237,6 +257,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   summary.metrics = world_metrics(world);
   if (pipeline_set) pipeline_set->finish(world, summary.metrics);
   if (sensor_set) summary.frames = sensor_set->finish();
+  for (const auto& [kind, count] : world.warnings().counts()) summary.warnings[kind] = count;
   recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

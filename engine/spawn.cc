@@ -17,7 +17,7 @@ void spawn_entities(const Scenario& scenario, const Extensions& extensions, Worl
   auto air = std::make_shared<AirMass>(scenario.environment, scenario.seed,
                                        scenario.physics.dt_s / scenario.physics.substeps);
   world.set_port("air", air);
-  world.add_substep_callback([air](World&, double, double) { air->step(); });
+  world.add_substep_callback([air](World& w, double, double) { air->step(w.warnings()); });
   for (const EntitySpec& entity : scenario.entities) {
     if (!entity.shape) {
       extensions.models.find(entity.model)->build(entity, scenario, world);

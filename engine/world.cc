@@ -2,9 +2,11 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cassert>
 
 #include "engine/bullet_convert.h"
+#include "engine/number_format.h"
 
 namespace vtr {
 
@@ -58,6 +60,13 @@ std::size_t World::add_body(BodySpec spec) {
   body.material_name = spec.material_name;
   body.trajectory = std::move(spec.trajectory);
   body.visual_mesh = std::move(spec.visual_mesh);
+  if (body.visual_mesh && !body.visual_mesh->load_warnings.empty() &&
+      std::find(reported_meshes_.begin(), reported_meshes_.end(), body.visual_mesh.get()) ==
+          reported_meshes_.end()) {
+    reported_meshes_.push_back(body.visual_mesh.get());
+    for (const std::string& warning : body.visual_mesh->load_warnings)
+      warnings_.warn(warning_kind::kMeshLoad, "body '" + spec.name + "': " + warning);
+  }
   btTransform start = to_bt(spec.X_WB);
   if (spec.kind == BodyKind::kAttached) {
     body.carrier = *spec.attached_to;
@@ -134,6 +143,67 @@ void World::step() {
     dynamics_->stepSimulation(h, 0, h);
   }
   ++steps_;
+  check_joints();
+}
+
+namespace {
+
+// World position of a point given in a body's centre-of-mass frame.
+btVector3 in_world(const btRigidBody& body, const btVector3& p_B) {
+  return body.getCenterOfMassTransform() * p_B;
+}
+
+// Separation of a joint's two attachment points, metres (0 for joint types not checked).
+double joint_error_m(const btTypedConstraint& c) {
+  const btRigidBody& a = c.getRigidBodyA();
+  const btRigidBody& b = c.getRigidBodyB();
+  switch (c.getConstraintType()) {
+    case POINT2POINT_CONSTRAINT_TYPE: {
+      const auto& p2p = static_cast<const btPoint2PointConstraint&>(c);
+      return (in_world(a, p2p.getPivotInA()) - in_world(b, p2p.getPivotInB())).length();
+    }
+    case HINGE_CONSTRAINT_TYPE: {
+      const auto& hinge = static_cast<const btHingeConstraint&>(c);
+      return (in_world(a, hinge.getAFrame().getOrigin()) -
+              in_world(b, hinge.getBFrame().getOrigin()))
+          .length();
+    }
+    case SLIDER_CONSTRAINT_TYPE: {
+      const auto& slider = static_cast<const btSliderConstraint&>(c);
+      const btTransform frame_a = a.getCenterOfMassTransform() * slider.getFrameOffsetA();
+      const btVector3 d = in_world(b, slider.getFrameOffsetB().getOrigin()) - frame_a.getOrigin();
+      const btVector3 axis = frame_a.getBasis().getColumn(0);  // the slide axis is frame x
+      return (d - axis * axis.dot(d)).length();
+    }
+    default:
+      return 0.0;
+  }
+}
+
+}  // namespace
+
+void World::check_joints() {
+  max_joint_error_m_ = 0.0;
+  for (const auto& constraint : constraints_) {
+    if (!constraint->isEnabled()) continue;
+    const double error = joint_error_m(*constraint);
+    max_joint_error_m_ = std::max(max_joint_error_m_, error);
+    if (error > kJointErrorWarning_m) {
+      warnings_.warn(warning_kind::kConstraintError,
+                     "the joint between '" + name_of(constraint->getRigidBodyA()) + "' and '" +
+                         name_of(constraint->getRigidBodyB()) + "' is " + format_number(error) +
+                         " m apart at t = " + format_number(time_s()) +
+                         " s (the solver did not hold it; more solver_iterations or substeps "
+                         "help)");
+    }
+  }
+}
+
+const std::string& World::name_of(const btRigidBody& body) const {
+  static const std::string fixed = "(world)";
+  for (const Body& b : bodies_)
+    if (b.body.get() == &body) return b.name;
+  return fixed;
 }
 
 std::optional<std::size_t> World::find_body(const std::string& name) const {

@@ -12,6 +12,7 @@
 
 #include "engine/motion.h"
 #include "engine/scenario.h"
+#include "engine/warning_log.h"
 
 class btBroadphaseInterface;
 class btCollisionConfiguration;
@@ -119,6 +120,17 @@ class World {
   /// The Bullet world itself.
   btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
 
+  /// The run's warning counts (summary.json `warnings{}`); models and sensors add to it.
+  WarningLog& warnings() { return warnings_; }
+  /// The run's warning counts, read-only.
+  const WarningLog& warnings() const { return warnings_; }
+  /// Joint separation above which a step counts a constraint_error warning, metres (the shipped
+  /// hose and robot joints stay under 2.2 mm).
+  static constexpr double kJointErrorWarning_m = 0.01;
+  /// Largest joint separation among the constraints after the last step, metres: the distance
+  /// between the two bodies' pivots (point-to-point, hinge) or off the slide axis (slider).
+  double max_joint_error_m() const { return max_joint_error_m_; }
+
   /// Publishes a model's run-time interface (its command and feedback port) under a name, for
   /// pipelines to find. Replaces any port of that name.
   template <class T>
@@ -149,6 +161,8 @@ class World {
   };
 
   void drive_kinematic_bodies(double t_s);
+  void check_joints();
+  const std::string& name_of(const btRigidBody& body) const;
 
   PhysicsSpec physics_;
   std::unique_ptr<btCollisionConfiguration> collision_configuration_;
@@ -164,6 +178,9 @@ class World {
   std::vector<SubstepCallback> callbacks_;
   std::unordered_map<std::string, std::any> ports_;
   std::int64_t steps_ = 0;
+  WarningLog warnings_;
+  std::vector<const TriangleMesh*> reported_meshes_;  // meshes whose load warnings were counted
+  double max_joint_error_m_ = 0.0;
 };
 
 }  // namespace vtr

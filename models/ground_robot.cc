@@ -11,6 +11,7 @@
 #include "engine/collision_shape.h"
 #include "engine/entity_loader.h"
 #include "engine/mesh_primitives.h"
+#include "engine/number_format.h"
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
@@ -66,6 +67,22 @@ class GroundRobotDrive {
                    std::shared_ptr<GroundRobotPort> port)
       : p_(p), base_(base), turret_(turret), head_(head), pan_(pan), lift_(lift), port_(port) {}
 
+  // A command clamped to [lo, hi]; a command outside counts a value_clamped warning.
+  double clamped(World& world, const char* field, double value, double lo, double hi) const {
+    const double inside = std::clamp(value, lo, hi);
+    if (inside != value) {
+      world.warnings().warn(warning_kind::kValueClamped,
+                            "ground robot command " + std::string(field) + " = " +
+                                format_number(value) + " is outside [" + format_number(lo) + ", " +
+                                format_number(hi) + "]; clamped to " + format_number(inside));
+    }
+    return inside;
+  }
+  // A command clamped to [-limit, limit].
+  double clamped(World& world, const char* field, double value, double limit) const {
+    return clamped(world, field, value, -limit, limit);
+  }
+
   void substep(World& world, double t_s, double h_s) {
     const GroundRobotCommand& cmd = port_->command;
     GroundRobotFeedback& fb = port_->feedback;
@@ -88,7 +105,7 @@ class GroundRobotDrive {
 
     // Pan and lift: triangular profiles to the clamped targets; a pressed limit switch cuts
     // the motor in its direction.
-    const double pan_target = std::clamp(cmd.turret_angle_rad, -pan_limit, pan_limit);
+    const double pan_target = clamped(world, "turret_angle_rad", cmd.turret_angle_rad, pan_limit);
     pan_speed_ = triangular_profile_velocity(
         angle, pan_speed_, pan_target,
         {p_.turret_max_rate_degps * kPi / 180, p_.turret_max_accel_degps2 * kPi / 180}, h_s);
@@ -96,7 +113,8 @@ class GroundRobotDrive {
       pan_speed_ = 0.0;
     pan_->enableAngularMotor(true, static_cast<btScalar>(-pan_speed_),
                              static_cast<btScalar>(50.0 * h_s));
-    const double lift_target = std::clamp(cmd.lift_height_m, 0.0, p_.lift_travel_m);
+    const double lift_target =
+        clamped(world, "lift_height_m", cmd.lift_height_m, 0.0, p_.lift_travel_m);
     lift_speed_ = triangular_profile_velocity(height, lift_speed_, lift_target,
                                               {p_.lift_max_speed_mps, p_.lift_max_accel_mps2}, h_s);
     if ((fb.lift_limit_high && lift_speed_ > 0) || (fb.lift_limit_low && lift_speed_ < 0))
@@ -105,12 +123,12 @@ class GroundRobotDrive {
 
     // Base: speed and turn rate slewed at their acceleration limits, then split over the wheels.
     speed_ =
-        slew_toward(speed_, std::clamp(cmd.base_speed_mps, -p_.max_speed_mps, p_.max_speed_mps),
+        slew_toward(speed_, clamped(world, "base_speed_mps", cmd.base_speed_mps, p_.max_speed_mps),
                     p_.max_accel_mps2, h_s);
     const double max_yaw_rate = p_.max_yaw_rate_degps * kPi / 180;
-    yaw_rate_ =
-        slew_toward(yaw_rate_, std::clamp(cmd.base_yaw_rate_radps, -max_yaw_rate, max_yaw_rate),
-                    p_.max_yaw_accel_degps2 * kPi / 180, h_s);
+    yaw_rate_ = slew_toward(
+        yaw_rate_, clamped(world, "base_yaw_rate_radps", cmd.base_yaw_rate_radps, max_yaw_rate),
+        p_.max_yaw_accel_degps2 * kPi / 180, h_s);
     const double half_track = 0.5 * p_.wheel_track_m;
     const double wheel_speed[2] = {speed_ - yaw_rate_ * half_track,   // left
                                    speed_ + yaw_rate_ * half_track};  // right

@@ -120,6 +120,7 @@ vtr_test(mesh_primitives_test engine/mesh_primitives_test.cc LIBS vtr_engine)
 vtr_test(collision_shape_test engine/collision_shape_test.cc LIBS vtr_engine LABELS physics)
 vtr_test(raycast_range_renderer_test engine/render/raycast_range_renderer_test.cc LIBS vtr_engine LABELS render)
 vtr_test(world_test engine/world_test.cc LIBS vtr_engine LABELS physics)
+vtr_test(warning_log_test engine/warning_log_test.cc LIBS vtr_engine)
 
 # Parameters and vtr describe (issue 14).
 vtr_test(params_test engine/params_test.cc LIBS vtr_test_support)

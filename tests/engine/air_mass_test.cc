@@ -15,19 +15,27 @@ EnvironmentSpec still_air() {
   return EnvironmentSpec{};
 }
 
+// Collects the printed warning lines instead of writing them to stderr.
+struct QuietLog {
+  std::vector<std::string> printed;
+  WarningLog log{[this](const std::string& line) { printed.push_back(line); }};
+};
+
 TEST(AirMass, StillGroundAirIsSeaLevelIsaAtRest) {
+  QuietLog q;
   AirMass air(still_air(), 1, 0.01);
-  air.step();
+  air.step(q.log);
   EXPECT_EQ(air.velocity_W_mps({3, 4, 5}), Eigen::Vector3d::Zero());
   EXPECT_NEAR(air.properties({0, 0, 0}).density_kgpm3, 1.225, 1e-3);
   EXPECT_NEAR(air.properties({0, 0, 0}).temperature_k, 288.15, 1e-9);
 }
 
 TEST(AirMass, SteadyWindIsTheAirVelocityEverywhere) {
+  QuietLog q;
   EnvironmentSpec e;
   e.wind.velocity_mps = {4.0, -2.0, 0.5};
   AirMass air(e, 1, 0.01);
-  for (int i = 0; i < 10; ++i) air.step();
+  for (int i = 0; i < 10; ++i) air.step(q.log);
   EXPECT_EQ(air.velocity_W_mps({0, 0, 0}), e.wind.velocity_mps);
   EXPECT_EQ(air.velocity_W_mps({100, -50, 20}), e.wind.velocity_mps);
   EXPECT_EQ(air.gust_W_mps(), Eigen::Vector3d::Zero());
@@ -35,6 +43,7 @@ TEST(AirMass, SteadyWindIsTheAirVelocityEverywhere) {
 }
 
 TEST(AirMass, AFlyingFrameSeesTheAirStreamPastAtItsAirspeed) {
+  QuietLog q;
   EnvironmentSpec e;
   e.wind.velocity_mps = {0.0, 5.0, 0.0};
   AirMass air(e, 1, 0.01);
@@ -48,13 +57,15 @@ TEST(AirMass, AFlyingFrameSeesTheAirStreamPastAtItsAirspeed) {
 }
 
 TEST(AirMass, DrydenNeedsAMeanAirspeed) {
+  QuietLog q;
   EnvironmentSpec e;
   e.turbulence.model = "dryden";
   AirMass air(e, 1, 0.01);
-  EXPECT_THROW(air.step(), RunFailure);
+  EXPECT_THROW(air.step(q.log), RunFailure);
 }
 
 TEST(AirMass, GroundDrydenGustHasTheLowAltitudeIntensities) {
+  QuietLog q;
   // Light turbulence, wind 10 m/s along +x, height floored at 10 ft by the low-altitude model:
   // sigma_w = 0.1 W20 (W20 = 15 kt), sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4 with h
   // in feet (MIL-F-8785C, para. 3.7.2.3).
@@ -68,7 +79,7 @@ TEST(AirMass, GroundDrydenGustHasTheLowAltitudeIntensities) {
   Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
   const int n = 200000;  // 2000 s: about 440 correlation times of the u component
   for (int i = 0; i < n; ++i) {
-    air.step();
+    air.step(q.log);
     sum_sq += air.gust_W_mps().cwiseAbs2();
     EXPECT_EQ(air.velocity_W_mps({0, 0, 0}), e.wind.velocity_mps + air.gust_W_mps());
   }
@@ -76,17 +87,22 @@ TEST(AirMass, GroundDrydenGustHasTheLowAltitudeIntensities) {
   EXPECT_NEAR(rms.x(), sigma_uv, 0.1 * sigma_uv);  // u along the mean wind
   EXPECT_NEAR(rms.y(), sigma_uv, 0.1 * sigma_uv);
   EXPECT_NEAR(rms.z(), sigma_w, 0.1 * sigma_w);
+  // Altitude 0 m was clamped to the model's floor: counted once, printed once.
+  EXPECT_EQ(q.log.count(warning_kind::kValueClamped), 1);
+  ASSERT_EQ(q.printed.size(), 1u);
+  EXPECT_NE(q.printed[0].find("altitude 0 m is taken as 3 m"), std::string::npos) << q.printed[0];
 }
 
 TEST(AirMass, SameSeedSameGust) {
+  QuietLog q;
   EnvironmentSpec e;
   e.wind.velocity_mps = {8.0, 0.0, 0.0};
   e.turbulence.model = "dryden";
   AirMass a(e, 3, 0.01), b(e, 3, 0.01), c(e, 4, 0.01);
   for (int i = 0; i < 100; ++i) {
-    a.step();
-    b.step();
-    c.step();
+    a.step(q.log);
+    b.step(q.log);
+    c.step(q.log);
   }
   EXPECT_EQ(a.gust_W_mps(), b.gust_W_mps());
   EXPECT_NE(a.gust_W_mps(), c.gust_W_mps());

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "engine/input_error.h"
 #include "engine/mesh.h"
@@ -72,6 +73,46 @@ TEST(MeshLoader, MissingAndMalformedFilesAreInputErrors) {
   EXPECT_NE(obj.find("entities.x.shape.mesh.file"), std::string::npos) << obj;
   std::filesystem::create_directories(dir + "/folder.obj");
   EXPECT_NE(error_of(dir + "/folder.obj").find("not a regular file"), std::string::npos);
+}
+
+TEST(MeshLoader, CleanFilesLoadWithoutWarnings) {
+  EXPECT_TRUE(load_mesh_file(kMeshes + "tetrahedron.gltf", {1, 1, 1}, "k").load_warnings.empty());
+  EXPECT_TRUE(load_mesh_file(kMeshes + "cube.obj", {1, 1, 1}, "k").load_warnings.empty());
+}
+
+TEST(MeshLoader, SkippedGltfPrimitivesAreReportedNotDropped) {
+  // The tetrahedron with a second primitive drawn as POINTS (mode 0) over the same vertices:
+  // the triangles load, and the points primitive is reported.
+  std::ifstream in(kMeshes + "tetrahedron.gltf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string triangles = "\"mode\": 4\n    }";
+  const std::size_t at = text.find(triangles);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + triangles.size(), ", {\"attributes\": {\"POSITION\": 1}, \"mode\": 0}");
+  const std::string dir = test::make_temp_dir("mesh_warn");
+  std::ofstream(dir + "/points.gltf") << text;
+  const TriangleMesh mesh = load_mesh_file(dir + "/points.gltf", {1, 1, 1}, "k");
+  EXPECT_EQ(mesh.triangles.size(), 4u);
+  ASSERT_EQ(mesh.load_warnings.size(), 1u);
+  EXPECT_EQ(mesh.load_warnings[0],
+            "glTF mesh 0: a primitive of mode 0 (not TRIANGLES, 4) was skipped");
+}
+
+TEST(MeshLoader, AssimpWarningsAreReported) {
+  // An OBJ naming a material library that is not there: assimp reads the triangle and warns.
+  const std::string dir = test::make_temp_dir("mesh_warn");
+  std::ofstream(dir + "/tri.obj") << "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const TriangleMesh mesh = load_mesh_file(dir + "/tri.obj", {1, 1, 1}, "k");
+  EXPECT_EQ(mesh.triangles.size(), 1u);
+  ASSERT_FALSE(mesh.load_warnings.empty());
+  bool names_the_library = false;
+  for (const std::string& w : mesh.load_warnings) {
+    EXPECT_EQ(w.rfind("assimp: ", 0), 0u) << w;
+    names_the_library = names_the_library || w.find("nowhere.mtl") != std::string::npos;
+  }
+  EXPECT_TRUE(names_the_library);
+  // The logger is gone after the load: a clean file afterwards reports nothing.
+  EXPECT_TRUE(load_mesh_file(kMeshes + "cube.obj", {1, 1, 1}, "k").load_warnings.empty());
 }
 
 }  // namespace

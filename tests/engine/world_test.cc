@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "engine/bullet_convert.h"
 #include "engine/rotation.h"
@@ -227,6 +228,69 @@ TEST(World, PortsAreFoundByNameAndType) {
   world.set_port("robot/command", other);
   EXPECT_EQ(world.port<CommandPort>("robot/command"), nullptr);
   EXPECT_EQ(world.port<OtherPort>("robot/command"), other);
+}
+
+// Two static spheres joined by a constraint made by `make` (pivots in each body's frame).
+double joint_error_after_a_step(
+    const Eigen::Vector3d& p_b_m,
+    const std::function<std::unique_ptr<btTypedConstraint>(btRigidBody&, btRigidBody&)>& make,
+    std::int64_t* warnings = nullptr) {
+  World world(physics(0.01, 1, Eigen::Vector3d::Zero()));
+  const std::size_t a = add_sphere(world, "a", BodyKind::kStatic, {0, 0, 0});
+  const std::size_t b = add_sphere(world, "b", BodyKind::kStatic, p_b_m);
+  world.add_constraint(make(*world.bullet_body(a), *world.bullet_body(b)), true);
+  world.step();
+  world.step();
+  if (warnings) *warnings = world.warnings().count(warning_kind::kConstraintError);
+  return world.max_joint_error_m();
+}
+
+TEST(World, JointErrorIsThePivotSeparationOfPointAndHingeJoints) {
+  // Both pivots at their body's centre, the bodies 3 cm apart (static: nothing closes the gap).
+  const auto p2p = [](btRigidBody& a, btRigidBody& b) {
+    return std::make_unique<btPoint2PointConstraint>(a, b, btVector3(0, 0, 0), btVector3(0, 0, 0));
+  };
+  std::int64_t warnings = -1;
+  EXPECT_NEAR(joint_error_after_a_step({0.0, 0.03, 0.04}, p2p, &warnings), 0.05, 1e-7);
+  EXPECT_EQ(warnings, 2);  // one per step above 1 cm
+  EXPECT_NEAR(joint_error_after_a_step({0.0, 0.0, 0.004}, p2p, &warnings), 0.004, 1e-7);
+  EXPECT_EQ(warnings, 0);  // under the 1 cm threshold: measured, not warned
+  // Pivot of b 2 cm below its centre, b 2 cm above a: the pivots meet.
+  const auto offset = [](btRigidBody& a, btRigidBody& b) {
+    return std::make_unique<btPoint2PointConstraint>(a, b, btVector3(0, 0, 0),
+                                                     btVector3(0, 0, -0.02f));
+  };
+  EXPECT_NEAR(joint_error_after_a_step({0.0, 0.0, 0.02}, offset), 0.0, 1e-7);
+  const auto hinge = [](btRigidBody& a, btRigidBody& b) {
+    return std::make_unique<btHingeConstraint>(a, b, btVector3(0.1f, 0, 0), btVector3(0, 0, 0),
+                                               btVector3(0, 0, 1), btVector3(0, 0, 1));
+  };
+  EXPECT_NEAR(joint_error_after_a_step({0.1, 0.0, 0.0}, hinge), 0.0, 1e-7);
+  EXPECT_NEAR(joint_error_after_a_step({0.1, 0.02, 0.0}, hinge), 0.02, 1e-7);
+}
+
+TEST(World, SliderJointErrorIgnoresTravelAlongTheAxis) {
+  // Slider frames at the body centres, slide axis = frame x = world x.
+  const auto slider = [](btRigidBody& a, btRigidBody& b) {
+    return std::make_unique<btSliderConstraint>(a, b, btTransform::getIdentity(),
+                                                btTransform::getIdentity(), true);
+  };
+  EXPECT_NEAR(joint_error_after_a_step({0.3, 0.0, 0.0}, slider), 0.0, 1e-7);
+  EXPECT_NEAR(joint_error_after_a_step({0.3, 0.0, 0.015}, slider), 0.015, 1e-7);
+}
+
+TEST(World, VisualMeshLoadWarningsAreCountedOncePerMesh) {
+  World world(physics(0.01, 1, Eigen::Vector3d::Zero()));
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->load_warnings = {"glTF: first", "glTF: second"};
+  for (const char* name : {"one", "two"}) {  // two bodies share the mesh
+    BodySpec spec;
+    spec.name = name;
+    spec.shape = world.own_shape(std::make_unique<btSphereShape>(0.1f));
+    spec.visual_mesh = mesh;
+    world.add_body(std::move(spec));
+  }
+  EXPECT_EQ(world.warnings().count(warning_kind::kMeshLoad), 2);
 }
 
 }  // namespace

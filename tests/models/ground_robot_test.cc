@@ -90,6 +90,10 @@ TEST(GroundRobot, TurretStopsAtItsLimitSwitch) {
   rig.run_for(4.0);
   EXPECT_NEAR(rig.port->feedback.turret_angle_rad, M_PI / 2, 0.02);
   EXPECT_TRUE(rig.port->feedback.turret_limit_left);
+  // The command was clamped at every substep of the 4 s, and each clamp was counted.
+  const PhysicsSpec& physics = rig.scenario.physics;
+  const std::int64_t substeps = std::llround(4.0 / physics.dt_s) * physics.substeps;
+  EXPECT_EQ(rig.world.warnings().count(warning_kind::kValueClamped), substeps);
   rig.port->command.turret_angle_rad = -0.5;
   const double expected = profile_time(M_PI / 2 + 0.5, 60 * M_PI / 180, 120 * M_PI / 180) -
                           std::sqrt(2 * 0.01 / (120 * M_PI / 180));
@@ -100,6 +104,8 @@ TEST(GroundRobot, TurretStopsAtItsLimitSwitch) {
       arrived = rig.world.time_s();
   }
   EXPECT_NEAR(arrived - 4.0, expected, 0.05);
+  // -0.5 rad is inside the limits: no further clamps.
+  EXPECT_EQ(rig.world.warnings().count(warning_kind::kValueClamped), substeps);
   // The head turned with the turret: its x axis points 0.5 rad right of the base's.
   const Eigen::Vector3d x = rig.body("head").q_WB * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(std::atan2(x.y(), x.x()), -0.5, 0.02);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "engine/runner.h"
 #include "tests/test_support.h"
 
@@ -80,6 +82,32 @@ TEST(LaserRangeFinder, RangeToAWallThroughTheTypedPort) {
     EXPECT_EQ(r.range_m, r.true_range_m);    // sigma_m 0
   }
   EXPECT_EQ(log->readings.back().sequence, 10u);
+}
+
+TEST(LaserRangeFinder, FramesItsPeriodAskedForButItsStrideMissedAreCountedInTheSummary) {
+  // 40 Hz at dt = 0.01 s: llround(2.5) = 3 steps between frames (33.3 Hz). By the last frame,
+  // at step 99 (t = 0.99 s, the 34th frame), the period had asked for floor(0.99 * 40) + 1 = 40.
+  std::string text = kScenario;
+  text.replace(text.find("rate_hz: 10"), 11, "rate_hz: 40");
+  const Scenario s = test::load_text(text);
+  RunOptions options;
+  options.run_dir = test::make_temp_dir("lrf_skip");
+  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  EXPECT_EQ(summary.frames["lrf"], 34);
+  const nlohmann::json expected = {{"frame_skipped", 6}};
+  EXPECT_EQ(summary.warnings, expected);
+  std::ifstream file(options.run_dir + "/summary.json");
+  EXPECT_EQ(nlohmann::json::parse(file)["warnings"], expected);
+}
+
+TEST(LaserRangeFinder, APeriodOfWholeStepsSkipsNothing) {
+  const Scenario s = test::load_text(kScenario);  // 10 Hz: every 10 steps exactly
+  RunOptions options;
+  options.run_dir = test::make_temp_dir("lrf_noskip");
+  const RunSummary summary = run_scenario(s, test::extensions(), options);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  EXPECT_EQ(summary.warnings, nlohmann::json::object());
 }
 
 TEST(LaserRangeFinder, KeysAreDescribed) {
