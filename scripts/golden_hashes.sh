@@ -5,6 +5,11 @@
 #   scripts/golden_hashes.sh record VTR_BINARY            -> writes tests/data/golden/outputs.sha256
 #   scripts/golden_hashes.sh check  VTR_BINARY [WORK_DIR] -> compares; exit 1 and a diff on change
 #
+# PNG files are hashed by their decoded pixels (the png_pixels tool of the build: $PNG_PIXELS, by
+# default BUILD/tests/png_pixels next to BUILD/apps/vtr), so that an encoder setting (compression
+# level, filter) is not a change of output. Their hashes were taken from outputs whose bytes
+# still matched the byte hashes recorded before the refactor (commit 38e76f5).
+#
 # Hashed per run: truth.csv, events.jsonl, estimates.csv, hose.csv and every file under frames/.
 # CSV files are hashed without the columns whose header starts with "air." (the recorded gust,
 # added after the goldens were taken), so the goldens hold the columns that existed before.
@@ -20,6 +25,11 @@ if [ "$mode" != record ] && [ "$mode" != check ] || [ -z "$vtr" ]; then
   exit 2
 fi
 vtr=$(cd "$(dirname "$vtr")" && pwd)/$(basename "$vtr")
+png_pixels=${PNG_PIXELS:-$(dirname "$vtr")/../tests/png_pixels}
+if [ ! -x "$png_pixels" ]; then
+  echo "golden: no png_pixels tool at $png_pixels (build the png_pixels target or set PNG_PIXELS)" >&2
+  exit 2
+fi
 golden="$here/tests/data/golden/outputs.sha256"
 work=${3:-}
 if [ -z "$work" ]; then
@@ -64,11 +74,12 @@ csv_without='
     for (i = 1; i <= n; ++i) if (!(i in keep) || keep[i]) { line = line sep field[i]; sep = "," }
     print line }'
 
-# Prints the SHA-256 of a file; CSV files without their "air.*" columns.
+# Prints the SHA-256 of a file; CSV files without their "air.*" columns, PNG files of their pixels.
 hash_file() {
   local file=$1
   case "$file" in
     *.csv) awk -v drop='^air[.]' "$csv_without" "$file" | sha256sum | cut -d' ' -f1 ;;
+    *.png) "$png_pixels" "$file" | sha256sum | cut -d' ' -f1 ;;
     *) sha256sum "$file" | cut -d' ' -f1 ;;
   esac
 }
@@ -76,13 +87,17 @@ hash_file() {
 # Lists "HASH  LABEL/RELATIVE_PATH" for the deterministic files of a run directory.
 hash_run() {
   local label=$1 dir=$2 rel
+  local hash
   for rel in truth.csv events.jsonl estimates.csv hose.csv; do
-    [ -f "$dir/$rel" ] && echo "$(hash_file "$dir/$rel")  $label/$rel"
+    [ -f "$dir/$rel" ] || continue
+    hash=$(hash_file "$dir/$rel")  # a failing hash (unreadable PNG) stops the script
+    echo "$hash  $label/$rel"
   done
   if [ -d "$dir/frames" ]; then
-    (cd "$dir" && find frames -type f | LC_ALL=C sort) | while read -r rel; do
-      echo "$(hash_file "$dir/$rel")  $label/$rel"
-    done
+    while read -r rel; do
+      hash=$(hash_file "$dir/$rel")
+      echo "$hash  $label/$rel"
+    done < <(cd "$dir" && find frames -type f | LC_ALL=C sort)
   fi
 }
 

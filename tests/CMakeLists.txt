@@ -96,11 +96,16 @@ vtr_test(airborne_test integration/airborne_test.cc LIBS vtr_test_support LABELS
 add_dependencies(airborne_test vtr)
 
 # Golden outputs (issue 14): every shipped scenario (short runs) and two shipped sweeps must still
-# give the SHA-256 recorded in tests/data/golden/ before the core refactor. Sanitizer builds are
+# give the SHA-256 recorded in tests/data/golden/ before the core refactor (PNG frames: of their
+# pixels, recorded from the same outputs). Sanitizer builds are
 # compared by the determinism tests instead (other optimisation level, same code).
+# PNG frames are compared by their decoded pixels (tests/tools/png_pixels), not their bytes.
+add_executable(png_pixels tools/png_pixels.cc)
+target_link_libraries(png_pixels PRIVATE ${STB_LIBRARY})
 if(NOT VTR_SANITIZE)
   add_test(NAME golden_outputs
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/golden_hashes.sh check $<TARGET_FILE:vtr>)
+           COMMAND ${CMAKE_COMMAND} -E env PNG_PIXELS=$<TARGET_FILE:png_pixels>
+                   ${PROJECT_SOURCE_DIR}/scripts/golden_hashes.sh check $<TARGET_FILE:vtr>)
   set_tests_properties(golden_outputs PROPERTIES LABELS integration TIMEOUT 900)
 endif()
 
