@@ -18,8 +18,20 @@
 namespace vtr {
 namespace {
 
-const char* const kRunFiles[] = {"summary.json", "scenario.resolved.yaml", "truth.csv",
-                                 "events.jsonl", "truth.csv.partial",      "events.jsonl.partial"};
+// What a run writes into its directory (and `vtr report` adds); --overwrite removes these, so
+// that no file of the earlier run (a frame it recorded past the new run's end) is left behind.
+const char* const kRunFiles[] = {"summary.json",
+                                 "scenario.resolved.yaml",
+                                 "truth.csv",
+                                 "events.jsonl",
+                                 "estimates.csv",
+                                 "hose.csv",
+                                 "truth.csv.partial",
+                                 "events.jsonl.partial",
+                                 "estimates.csv.partial",
+                                 "hose.csv.partial",
+                                 "report.html"};
+const char* const kRunDirs[] = {"frames", "report"};
 
 std::string utc_stamp() {
   const std::time_t now = std::time(nullptr);
@@ -50,6 +62,7 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
                        "--out or pass --overwrite");
     }
     for (const char* file : kRunFiles) fs::remove(dir + "/" + file, ec);
+    for (const char* sub : kRunDirs) fs::remove_all(dir + "/" + sub, ec);
   }
   return dir;
 }

@@ -26,6 +26,7 @@ else()
   message(STATUS "MuJoCo not found: bench/mujoco_render_bench is not built")
 endif()
 
+vtr_bench(recorder_bench vtr_pipelines)
 vtr_bench(whole_run_bench nlohmann_json::nlohmann_json)
 target_compile_definitions(whole_run_bench PRIVATE VTR_BINARY="$<TARGET_FILE:vtr>"
                                                    VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -40,7 +41,7 @@ if(VTR_BUILD_TESTS)
   set_tests_properties(bench_smoke PROPERTIES
     ENVIRONMENT "VTR_BUILD_DIR=${PROJECT_BINARY_DIR}"
     LABELS "bench;render"
-    PASS_REGULAR_EXPRESSION "Targets \\(issue 7\\)"
+    PASS_REGULAR_EXPRESSION "Targets \\(issues 7 and 14\\)"
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|is not built"
     TIMEOUT 600)
 endif()

@@ -256,6 +256,18 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
     targets.push_back({"30 deg ground test on one core (whole process)",
                        fixed(rtf, 1) + "x real time", ">= 50", rtf >= 50});
   }
+  if (const Result* pair = find(results, "vtr_run/ground_test_fov30/recording_pair")) {
+    const auto counter = [&](const char* key) {
+      const auto it = pair->counters.find(key);
+      return it == pair->counters.end() ? 0.0 : it->second;
+    };
+    const double ratio = counter("rtf_in_run_ratio");
+    targets.push_back({"default run (records every 50th frame) vs recording off, in-run RTF",
+                       fixed(counter("rtf_in_run_recorded"), 1) + " vs " +
+                           fixed(counter("rtf_in_run_unrecorded"), 1) + " = " +
+                           fixed(100 * ratio, 1) + " %",
+                       ">= 90 %", ratio >= 0.90});
+  }
   const Result* one = find(results, "vtr_sweep/12_runs/jobs:1");
   const Result* two = find(results, "vtr_sweep/12_runs/jobs:2");
   if (one && two) {
@@ -271,7 +283,7 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
     targets.push_back({"peak RSS, 10k vs 1k frames", fixed(a, 1) + " -> " + fixed(b, 1) + " MiB",
                        "<= 2 MiB growth", b - a <= 2.0});
   }
-  heading("Targets (issue 7)");
+  heading("Targets (issues 7 and 14)");
   Table goals({"target", "measured", "goal", "status"}, markdown);
   for (const Target& t : targets) goals.add({t.what, t.measured, t.goal, t.met ? "met" : "MISSED"});
   goals.print(out);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -98,6 +99,52 @@ void BM_GroundTestRun(benchmark::State& state) {
   fs::remove_all(out.parent_path());
 }
 
+// The default `vtr run` (the shipped ground test records every 50th frame with its overlay)
+// against the same run with recording off, as a pair: each iteration runs both on one core into
+// fresh directories. rtf_ratio = recorded RTF / unrecorded RTF of the whole processes,
+// rtf_in_run_ratio the same from the runner's own clock (without process start); issue 14 asks
+// for >= 0.90.
+void BM_RecordingPair(benchmark::State& state) {
+  const fs::path dir = scratch_dir("recording_pair");
+  double recorded_s = 0, unrecorded_s = 0, sim_s = 0;
+  double in_run_recorded_s = 0, in_run_unrecorded_s = 0;  // the runner's own clock
+  int pairs = 0;
+  for (auto _ : state) {
+    fs::remove_all(dir / "recorded");
+    fs::remove_all(dir / "unrecorded");
+    const ChildRun recorded =
+        run_vtr({"run", "ground_test_fov30", "--out", (dir / "recorded").string()}, true);
+    const ChildRun unrecorded =
+        run_vtr({"run", "ground_test_fov30", "--out", (dir / "unrecorded").string(), "--set",
+                 "sensors.lidar.record=false", "--set", "record.overlay=false"},
+                true);
+    if (recorded.exit_code != 0 || unrecorded.exit_code != 0) {
+      state.SkipWithError("vtr run failed");
+      return;
+    }
+    const nlohmann::json with = read_json(dir / "recorded" / "summary.json");
+    const nlohmann::json without = read_json(dir / "unrecorded" / "summary.json");
+    sim_s = with.at("sim_time_s").get<double>();
+    in_run_recorded_s += with.at("wall_time_s").get<double>();
+    in_run_unrecorded_s += without.at("wall_time_s").get<double>();
+    recorded_s += recorded.wall_s;
+    unrecorded_s += unrecorded.wall_s;
+    ++pairs;
+    state.SetIterationTime(recorded.wall_s + unrecorded.wall_s);
+  }
+  if (pairs > 0) {
+    state.counters["rtf_recorded"] = sim_s * pairs / recorded_s;
+    state.counters["rtf_unrecorded"] = sim_s * pairs / unrecorded_s;
+    state.counters["rtf_ratio"] = unrecorded_s / recorded_s;
+    state.counters["rtf_in_run_recorded"] = sim_s * pairs / in_run_recorded_s;
+    state.counters["rtf_in_run_unrecorded"] = sim_s * pairs / in_run_unrecorded_s;
+    state.counters["rtf_in_run_ratio"] = in_run_unrecorded_s / in_run_recorded_s;
+    state.counters["frames_recorded"] = static_cast<double>(std::distance(
+        fs::directory_iterator(dir / "recorded" / "frames" / "lidar"), fs::directory_iterator{}));
+  }
+  fs::remove_all(dir.parent_path());
+}
+
 // Sweep throughput: 12 shortened ground-test runs (3 lenses x 4 noise levels) at --jobs N.
 void BM_SweepThroughput(benchmark::State& state) {
   const auto jobs = state.range(0);
@@ -150,6 +197,11 @@ BENCHMARK(BM_GroundTestRun)
     ->Name("vtr_run/ground_test_fov30/one_core")
     ->UseManualTime()
     ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RecordingPair)
+    ->Name("vtr_run/ground_test_fov30/recording_pair")
+    ->UseManualTime()
+    ->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepThroughput)
     ->Name("vtr_sweep/12_runs")

@@ -12,21 +12,26 @@ constexpr double kPaletteMaxRangeM = 30.48;  // Fig. 14d: 0 to 100 ft
 
 }  // namespace
 
-std::string drogue_overlay_png(const FlashLidarFrame& f, const DrogueCentreEstimate& estimate,
-                               int scale) {
+OverlayImage drogue_overlay_image(const FlashLidarFrame& f, const DrogueCentreEstimate& estimate,
+                                  int scale) {
   scale = std::max(scale, 1);
   const int panel_w = f.width * scale, gap = 4 * scale, width = 2 * panel_w + gap;
   const int height = f.height * scale;
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3, 40);
+  OverlayImage image{std::vector<unsigned char>(static_cast<std::size_t>(width) * height * 3, 40),
+                     width, height};
+  std::vector<unsigned char>& rgb = image.rgb;
   auto put = [&](int x, int y, const unsigned char* c) {
     if (x < 0 || y < 0 || x >= width || y >= height) return;
     unsigned char* p = &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
     p[0] = c[0], p[1] = c[1], p[2] = c[2];
   };
+  // One frame pixel becomes a scale x scale block: its first image row is written pixel by
+  // pixel, the other scale - 1 rows of the frame row are copies of it (see below).
   auto fill_pixel = [&](int panel, int row, int col, const unsigned char* c) {
-    for (int dy = 0; dy < scale; ++dy)
-      for (int dx = 0; dx < scale; ++dx)
-        put(panel * (panel_w + gap) + col * scale + dx, row * scale + dy, c);
+    unsigned char* p = &rgb[(static_cast<std::size_t>(row) * scale * width +
+                             static_cast<std::size_t>(panel * (panel_w + gap) + col * scale)) *
+                            3];
+    for (int dx = 0; dx < scale; ++dx, p += 3) p[0] = c[0], p[1] = c[1], p[2] = c[2];
   };
   std::vector<bool> used(f.size(), false);
   for (int i : estimate.passed_pixels) used[static_cast<std::size_t>(i)] = true;
@@ -44,6 +49,11 @@ std::string drogue_overlay_png(const FlashLidarFrame& f, const DrogueCentreEstim
       fill_pixel(0, row, col, grey);
       fill_pixel(1, row, col, colour);
     }
+    const std::size_t row_bytes = static_cast<std::size_t>(width) * 3;
+    const unsigned char* first = &rgb[static_cast<std::size_t>(row) * scale * row_bytes];
+    for (int dy = 1; dy < scale; ++dy)
+      std::copy(first, first + row_bytes,
+                &rgb[(static_cast<std::size_t>(row) * scale + dy) * row_bytes]);
   }
   if (estimate.valid) {
     // Red on the intensity panel (as in the paper); white on the range-coloured one, where
@@ -65,7 +75,13 @@ std::string drogue_overlay_png(const FlashLidarFrame& f, const DrogueCentreEstim
       }
     }
   }
-  return png_bytes(rgb, width, height);
+  return image;
+}
+
+std::string drogue_overlay_png(const FlashLidarFrame& frame, const DrogueCentreEstimate& estimate,
+                               int scale) {
+  const OverlayImage image = drogue_overlay_image(frame, estimate, scale);
+  return png_bytes(image.rgb, image.width, image.height);
 }
 
 }  // namespace vtr

@@ -4,13 +4,26 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "interfaces/frames.h"
 #include "perception/drogue_centre.h"
 
 namespace vtr {
 
-/// PNG bytes: two panels side by side, each the frame scaled up `scale` times (>= 1).
+/// An 8-bit RGB picture, row-major.
+struct OverlayImage {
+  std::vector<unsigned char> rgb;  ///< width * height * 3 bytes
+  int width = 0;                   ///< pixels
+  int height = 0;                  ///< pixels
+};
+
+/// The overlay's pixels: two panels side by side (4 * scale pixels apart, grey 40 between them),
+/// each the frame scaled up `scale` times (values < 1 are taken as 1).
+OverlayImage drogue_overlay_image(const FlashLidarFrame& frame,
+                                  const DrogueCentreEstimate& estimate, int scale = 3);
+
+/// PNG bytes of drogue_overlay_image.
 std::string drogue_overlay_png(const FlashLidarFrame& frame, const DrogueCentreEstimate& estimate,
                                int scale = 3);
 

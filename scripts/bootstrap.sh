@@ -13,7 +13,7 @@ cd "$here"
 packages=(
   cmake ninja-build g++ pkg-config
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libtinygltf-dev libstb-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
+  libtinygltf-dev libstb-dev libpng-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
   libboost-dev libpcg-cpp-dev libgtest-dev libbenchmark-dev clang-format
 )
 # The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test)

@@ -1,26 +1,10 @@
 #include "sensors/lidar_frame_io.h"
 
-#include <stb/stb_image_write.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace vtr {
-namespace {
-
-void append_png(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                             static_cast<std::size_t>(size));
-}
-
-}  // namespace
-
-std::string png_bytes(const std::vector<unsigned char>& rgb, int width, int height) {
-  std::string out;
-  stbi_write_png_to_func(append_png, &out, width, height, 3, rgb.data(), width * 3);
-  return out;
-}
 
 void range_colour(double s, unsigned char* rgb) {
   const double t = 1.0 - std::clamp(s, 0.0, 1.0);

@@ -9,11 +9,9 @@
 
 #include "engine/array_io.h"
 #include "interfaces/frames.h"
+#include "sensors/png_encoder.h"
 
 namespace vtr {
-
-/// PNG file bytes of an 8-bit RGB image (row-major, 3 bytes per pixel).
-std::string png_bytes(const std::vector<unsigned char>& rgb, int width, int height);
 
 /// Jet-like colour of a normalised range s in [0, 1] (near = red, far = blue) into rgb[0..2].
 void range_colour(double s, unsigned char* rgb);

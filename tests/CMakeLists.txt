@@ -100,8 +100,11 @@ add_dependencies(airborne_test vtr)
 # pixels, recorded from the same outputs). Sanitizer builds are
 # compared by the determinism tests instead (other optimisation level, same code).
 # PNG frames are compared by their decoded pixels (tests/tools/png_pixels), not their bytes.
+# stb_image decodes: a second implementation next to the libpng encoder under test.
+find_library(STB_LIBRARY stb REQUIRED)
 add_executable(png_pixels tools/png_pixels.cc)
 target_link_libraries(png_pixels PRIVATE ${STB_LIBRARY})
+vtr_test(png_encoder_test sensors/png_encoder_test.cc LIBS vtr_sensors ${STB_LIBRARY})
 if(NOT VTR_SANITIZE)
   add_test(NAME golden_outputs
            COMMAND ${CMAKE_COMMAND} -E env PNG_PIXELS=$<TARGET_FILE:png_pixels>

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "tests/test_support.h"
 
@@ -58,6 +60,37 @@ TEST(Cli, RunPrintsTheRunDirectoryAndWritesIt) {
                             " 2>/dev/null"),
             0);
   EXPECT_TRUE(test::read_file(again + "/truth.csv") == before);
+}
+
+// Files below a directory, as paths relative to it, sorted.
+std::vector<std::string> files_below(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file()) out.push_back(fs::relative(entry.path(), dir).string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Cli, OverwriteLeavesNothingOfTheEarlierRun) {
+  // A 2 s flash-LiDAR run records frames 0..50; its 0.4 s rerun with --overwrite records 0..10
+  // and must leave exactly the files a fresh 0.4 s run leaves (no frame 11..50 of the first).
+  const std::string base = test::make_temp_dir("cli-overwrite");
+  const std::string dir = base + "/run", fresh = base + "/fresh";
+  ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --out " + dir + " >/dev/null 2>&1"), 0);
+  ASSERT_TRUE(fs::exists(dir + "/frames/lidar/000050_range.png"));
+  std::ofstream(dir + "/notes.txt") << "the user's own file\n";
+  ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --set duration_s=0.4 --overwrite --out " +
+                            dir + " >/dev/null 2>&1"),
+            0);
+  ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --set duration_s=0.4 --out " + fresh +
+                            " >/dev/null 2>&1"),
+            0);
+  std::vector<std::string> expected = files_below(fresh);
+  expected.push_back("notes.txt");  // not vtr's: kept
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(files_below(dir), expected);
+  EXPECT_EQ(test::read_file(dir + "/frames/lidar/index.csv"),
+            test::read_file(fresh + "/frames/lidar/index.csv"));
 }
 
 TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
