@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "engine/mesh_primitives.h"
+#include "interfaces/units.h"
 
 namespace vtr::bench {
 namespace {
@@ -20,7 +21,7 @@ TriangleMesh drogue_mesh() {
   append_mesh(m, make_cylinder_mesh(0.12, 0.4, 48), body);
   append_mesh(m, make_sphere_mesh(0.15, 24), body);
   for (int k = 0; k < 12; ++k) {  // struts from the ring to the body
-    const double a = 2 * M_PI * k / 12;
+    const double a = 2 * kPi * k / 12;
     Eigen::Isometry3d strut = Eigen::Isometry3d::Identity();
     strut.translation() = Eigen::Vector3d(0.2 * std::cos(a), 0.2 * std::sin(a), 0.3);
     strut.linear() = (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
@@ -39,7 +40,7 @@ BenchScene make_bench_scene(const std::string& name, std::size_t triangles) {
   BenchObject drogue{drogue_mesh(), Eigen::Isometry3d::Identity()};
   drogue.X_WO.translation() = Eigen::Vector3d(10, 0, 0);
   // The canopy axis along the line of sight (object z -> world -x).
-  drogue.X_WO.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  drogue.X_WO.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   scene.triangles = drogue.mesh.triangles.size();
   scene.objects.push_back(std::move(drogue));
   const double per_object = triangles > scene.triangles
@@ -48,9 +49,9 @@ BenchScene make_bench_scene(const std::string& name, std::size_t triangles) {
   // A UV sphere of s segments has s (s - 2) triangles.
   const int segments =
       std::max(4, 2 * static_cast<int>(std::lround((1 + std::sqrt(1 + per_object)) / 2)));
-  constexpr double kOffAxis = 10.0 * M_PI / 180, kSubtended = 2.5 * M_PI / 180;
+  constexpr double kOffAxis = 10.0 * kPi / 180, kSubtended = 2.5 * kPi / 180;
   for (int k = 0; k < kClutterObjects; ++k) {
-    const double around = 2 * M_PI * (k + 0.5) / kClutterObjects;
+    const double around = 2 * kPi * (k + 0.5) / kClutterObjects;
     const double distance = 20.0 + 20.0 * k / (kClutterObjects - 1);
     const Eigen::Vector3d direction(std::cos(kOffAxis), std::sin(kOffAxis) * std::cos(around),
                                     std::sin(kOffAxis) * std::sin(around));
@@ -80,12 +81,12 @@ const std::vector<BenchView>& bench_views() {
 }
 
 double vertical_fov_deg(const BenchView& view) {
-  const double half_h = view.fov_h_deg * M_PI / 360;
-  return 360 / M_PI * std::atan(std::tan(half_h) * view.height / view.width);
+  const double half_h = view.fov_h_deg * kPi / 360;
+  return 360 / kPi * std::atan(std::tan(half_h) * view.height / view.width);
 }
 
 PinholeCamera bench_pinhole(const BenchView& view) {
-  PinholeCamera c = pinhole_from_fov(view.width, view.height, view.fov_h_deg * M_PI / 180);
+  PinholeCamera c = pinhole_from_fov(view.width, view.height, view.fov_h_deg * kPi / 180.0);
   c.near_m = 0.05;
   c.far_m = 200;
   return c;

@@ -1,12 +1,11 @@
 #include "controllers/ground_test_guidance.h"
+#include "interfaces/units.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace vtr {
 namespace {
-
-constexpr double kPi = 3.141592653589793;
 
 double wrap_angle(double a) {
   return std::remainder(a, 2 * kPi);

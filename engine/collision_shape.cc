@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "engine/bullet_convert.h"
+#include "interfaces/units.h"
 
 namespace vtr {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 constexpr int kAnnulusSegments = 32;
 
 // Bullet's default 4 cm margin rounds small convex shapes too much; keep it below 20 % of the

@@ -1,4 +1,5 @@
 #include "engine/dryden_turbulence.h"
+#include "interfaces/units.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -8,9 +9,6 @@
 
 namespace vtr {
 namespace {
-
-constexpr double kFoot = 0.3048;
-constexpr double kKnot = 0.514444;
 
 // MIL-F-8785C Fig. 7 (MIL-HDBK-1797 Fig. 267): sigma (ft/s) against altitude (ft) for the
 // exceedance probabilities 1e-2, 1e-3 and 1e-5.

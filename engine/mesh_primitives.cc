@@ -1,4 +1,5 @@
 #include "engine/mesh_primitives.h"
+#include "interfaces/units.h"
 
 #include <cmath>
 
@@ -78,7 +79,7 @@ TriangleMesh make_sphere_mesh(double radius_m, int segments) {
   TriangleMesh m;
   const int rings = std::max(2, segments / 2);
   for (int r = 0; r <= rings; ++r) {
-    const double polar = M_PI * r / rings;
+    const double polar = kPi * r / rings;
     for (int s = 0; s <= segments; ++s) {
       const double azimuth = kTwoPi * s / segments;
       add_vertex(m, radius_m * std::sin(polar) * std::cos(azimuth),

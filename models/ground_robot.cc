@@ -15,6 +15,7 @@
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
+#include "interfaces/units.h"
 
 namespace vtr {
 namespace {
@@ -23,7 +24,6 @@ constexpr double kTurretRadius = 0.15, kTurretHeight = 0.05, kTurretMass = 4.0;
 const Eigen::Vector3d kHeadSize(0.16, 0.16, 0.1);
 constexpr double kHeadMass = 3.0;
 constexpr double kTractionStiffness = 4000.0;  // N per m/s of tyre slip
-constexpr double kPi = 3.141592653589793;
 
 }  // namespace
 
@@ -108,7 +108,7 @@ class GroundRobotDrive {
     const double pan_target = clamped(world, "turret_angle_rad", cmd.turret_angle_rad, pan_limit);
     pan_speed_ = triangular_profile_velocity(
         angle, pan_speed_, pan_target,
-        {p_.turret_max_rate_degps * kPi / 180, p_.turret_max_accel_degps2 * kPi / 180}, h_s);
+        {p_.turret_max_rate_degps * kPi / 180.0, p_.turret_max_accel_degps2 * kPi / 180.0}, h_s);
     if ((fb.turret_limit_left && pan_speed_ > 0) || (fb.turret_limit_right && pan_speed_ < 0))
       pan_speed_ = 0.0;
     pan_->enableAngularMotor(true, static_cast<btScalar>(-pan_speed_),
@@ -125,10 +125,10 @@ class GroundRobotDrive {
     speed_ =
         slew_toward(speed_, clamped(world, "base_speed_mps", cmd.base_speed_mps, p_.max_speed_mps),
                     p_.max_accel_mps2, h_s);
-    const double max_yaw_rate = p_.max_yaw_rate_degps * kPi / 180;
+    const double max_yaw_rate = p_.max_yaw_rate_degps * kPi / 180.0;
     yaw_rate_ = slew_toward(
         yaw_rate_, clamped(world, "base_yaw_rate_radps", cmd.base_yaw_rate_radps, max_yaw_rate),
-        p_.max_yaw_accel_degps2 * kPi / 180, h_s);
+        p_.max_yaw_accel_degps2 * kPi / 180.0, h_s);
     const double half_track = 0.5 * p_.wheel_track_m;
     const double wheel_speed[2] = {speed_ - yaw_rate_ * half_track,   // left
                                    speed_ + yaw_rate_ * half_track};  // right

@@ -1,4 +1,5 @@
 #include "models/hose_aero.h"
+#include "interfaces/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,15 +36,15 @@ Eigen::Vector3d hose_link_aero_force(const HoseLinkAero& link, const Eigen::Vect
   if (v_axial != 0.0) {
     // sin(alpha) = |v_n| / |v|; flow along the axis (alpha -> 0) gives Re_f -> infinity.
     const double sin_alpha = std::max(v_normal_norm / speed, 1e-9);
-    const double cf = hose_skin_friction_coefficient(M_PI * r * speed / (nu * sin_alpha));
-    force -= rho * M_PI * r * l * cf * std::abs(v_axial) * v_axial * n;
+    const double cf = hose_skin_friction_coefficient(kPi * r * speed / (nu * sin_alpha));
+    force -= rho * kPi * r * l * cf * std::abs(v_axial) * v_axial * n;
   }
   return force;
 }
 
 Eigen::Vector3d drogue_drag_force(double rho, double diameter_m, double cd,
                                   const Eigen::Vector3d& v) {
-  const double area = M_PI * diameter_m * diameter_m / 4.0;
+  const double area = kPi * diameter_m * diameter_m / 4.0;
   return -0.5 * rho * v.norm() * v * area * cd;
 }
 

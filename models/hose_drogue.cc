@@ -13,6 +13,7 @@
 #include "engine/mesh_primitives.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
+#include "interfaces/units.h"
 #include "models/drogue_target.h"
 #include "models/hose_aero.h"
 #include "models/tanker.h"
@@ -20,7 +21,6 @@
 namespace vtr {
 namespace {
 
-constexpr double kInch = 0.0254;
 // The MA-3 assets (models/assets/ma3_*.gltf) are authored at a 27 in ring with the centre body
 // 0.30-0.60 m on their +x side; here they are turned so that the centre body leads (toward the
 // tanker) and the open canopy faces aft, as on a real drogue.
@@ -76,7 +76,7 @@ std::shared_ptr<const TriangleMesh> drogue_part(const std::string& asset, double
       load_mesh_file(std::string(VTR_MODEL_ASSET_DIR) + "/" + asset,
                      Eigen::Vector3d::Constant(scale), "entities." + entity);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(x, 0, 0);
   auto mesh = std::make_shared<TriangleMesh>();
   append_mesh(*mesh, authored, X);
@@ -178,7 +178,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     link.material = hose_material;
     link.material_name = p.hose_material;
     Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
-    along_x.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    along_x.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
     auto mesh = std::make_shared<TriangleMesh>();
     append_mesh(*mesh, make_cylinder_mesh(r, l, 12), along_x);
     link.visual_mesh = mesh;
@@ -234,7 +234,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   Eigen::Vector3d root_pivot = tanker->hose_exit_T_m;
   if (p.reel_take_up) {
     const Eigen::Matrix3d R_TS =
-        Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     BodySpec reel;
     reel.name = entity.name + "/reel";
     reel.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.1)));

@@ -10,16 +10,13 @@
 #include "engine/mesh_primitives.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
+#include "interfaces/units.h"
 #include "models/drogue_target.h"
 #include "models/plane_movement.h"
 #include "models/scripted_part.h"
 
 namespace vtr {
-namespace {
-
-constexpr double kPi = 3.141592653589793;
-
-}  // namespace
+namespace {}  // namespace
 
 void visit_params(ParamVisitor& v, MockDrogueParams& p) {
   v.number("outer_diameter_m", p.outer_diameter_m, "m", "canopy ring outer diameter (27 in)")

@@ -10,6 +10,7 @@
 #include "engine/rotation.h"
 #include "engine/scenario_writer.h"
 #include "engine/world.h"
+#include "interfaces/units.h"
 #include "models/scripted_part.h"
 
 namespace vtr {
@@ -37,7 +38,7 @@ namespace {
 TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
   TriangleMesh mesh;
   Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
-  along_x.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  along_x.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   append_mesh(mesh, make_cylinder_mesh(2.0, 40.0, 24), along_x);
   auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
     append_mesh(mesh, make_box_mesh(size), Eigen::Isometry3d(Eigen::Translation3d(at)));

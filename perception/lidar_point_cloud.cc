@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "interfaces/lens_distortion.h"
+#include "interfaces/pinhole.h"
 
 namespace vtr {
 namespace {
@@ -20,8 +21,8 @@ Eigen::Vector3d lidar_pixel_direction(int row, int col, int width, int height, d
   const double du = centre_offset_px(col, width);
   const double dv = centre_offset_px(row, height);
   if (projection == LidarProjection::kPinhole) {
-    const double fx = (width / 2.0) / std::tan(fov_h_rad / 2.0);
-    const double fy = (height / 2.0) / std::tan(fov_v_rad / 2.0);
+    const double fx = focal_length_px(width, fov_h_rad);
+    const double fy = focal_length_px(height, fov_v_rad);
     return Eigen::Vector3d(du / fx, dv / fy, 1.0).normalized();
   }
   // Equiangular: azimuth phi about the vertical axis, elevation theta above the horizontal plane.

@@ -9,6 +9,7 @@
 #include "engine/number_format.h"
 #include "engine/scenario_loader.h"
 #include "engine/scenario_writer.h"
+#include "interfaces/units.h"
 #include "models/drogue_target.h"
 #include "models/ground_robot.h"
 #include "perception/pixel_projection.h"
@@ -18,8 +19,6 @@
 
 namespace vtr {
 namespace {
-
-constexpr double kInch = 0.0254;
 
 void visit_guidance(ParamVisitor& v, GroundTestGuidanceParams& g) {
   std::string mode = g.tracking ? "tracking" : "non_tracking";

@@ -5,6 +5,7 @@
 #include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/world.h"
+#include "interfaces/units.h"
 #include "pipelines/pipeline_config.h"
 
 namespace vtr {
@@ -35,7 +36,7 @@ HoseTrailMonitor::Sample HoseTrailMonitor::measure(const World& world) const {
       hose_->reel_body ? (R_TW * (world.state(*hose_->reel_body).p_WB_m - exit_W)).x() : 0.0;
   for (std::size_t link : hose_->links) {
     const Eigen::Vector3d axis = R_TW * world.state(link).pose().linear().col(0);
-    s.pitch_deg.push_back(std::atan2(-axis.z(), axis.head<2>().norm()) * 180.0 / M_PI);
+    s.pitch_deg.push_back(std::atan2(-axis.z(), axis.head<2>().norm()) * 180.0 / kPi);
   }
   return s;
 }

@@ -10,17 +10,14 @@
 #include "engine/number_format.h"
 #include "engine/plot/line_plot.h"
 #include "engine/render/gl_range_renderer.h"
+#include "interfaces/pinhole.h"
+#include "interfaces/units.h"
 
 namespace vtr {
-namespace {
-
-constexpr double kPi = 3.141592653589793;
-constexpr double kFoot = 0.3048;
-
-}  // namespace
+namespace {}  // namespace
 
 double analytic_pixels_on_target(double diameter_m, double range_m, double fov_deg, int pixels) {
-  const double f = 0.5 * pixels / std::tan(0.5 * fov_deg * kPi / 180.0);
+  const double f = focal_length_px(pixels, fov_deg * kPi / 180.0);
   const double radius_px = 0.5 * diameter_m * f / range_m;
   return kPi * radius_px * radius_px;
 }

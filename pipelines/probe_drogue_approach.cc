@@ -8,6 +8,7 @@
 #include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/scenario_writer.h"
+#include "interfaces/units.h"
 #include "models/drogue_target.h"
 #include "models/hose_drogue.h"
 #include "models/receiver_aircraft.h"
@@ -21,8 +22,6 @@
 
 namespace vtr {
 namespace {
-
-constexpr double kInch = 0.0254;
 
 struct ApproachParams {
   std::string sensor, receiver, drogue;

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "interfaces/lens_distortion.h"
+#include "interfaces/pinhole.h"
+#include "interfaces/units.h"
 
 namespace vtr {
 namespace {
@@ -40,8 +42,8 @@ FlashLidarGeometry make_flash_lidar_geometry(const FlashLidarParams& p) {
   PinholeCamera& k = g.sensor;
   k.width = p.width;
   k.height = p.height;
-  k.fx = (p.width / 2.0) / std::tan(p.fov_horizontal_deg * M_PI / 360.0);
-  k.fy = (p.height / 2.0) / std::tan(p.fov_vertical_deg * M_PI / 360.0);
+  k.fx = focal_length_px(p.width, p.fov_horizontal_deg * kPi / 180.0);
+  k.fy = focal_length_px(p.height, p.fov_vertical_deg * kPi / 180.0);
   k.cx = p.width / 2.0;
   k.cy = p.height / 2.0;
   k.near_m = std::min(0.05, 0.5 * p.min_range_m);
@@ -90,7 +92,7 @@ double lidar_angular_factor(const LidarLaserParams& laser, const LidarMaterial& 
   // Retro-reflector: a strong lobe back towards the co-located source that tolerates wide
   // incidence angles, falling to 1/e at retro_acceptance_deg.
   const double theta = std::acos(c);
-  const double acceptance = laser.retro_acceptance_deg * M_PI / 180.0;
+  const double acceptance = laser.retro_acceptance_deg * kPi / 180.0;
   return laser.retro_gain * std::exp(-(theta * theta) / (acceptance * acceptance));
 }
 
@@ -123,8 +125,8 @@ void init_lidar_frame(const FlashLidarParams& p, const FlashLidarGeometry& g, Fl
                       FlashLidarTruth& truth) {
   f.width = p.width;
   f.height = p.height;
-  f.fov_horizontal_rad = p.fov_horizontal_deg * M_PI / 180.0;
-  f.fov_vertical_rad = p.fov_vertical_deg * M_PI / 180.0;
+  f.fov_horizontal_rad = p.fov_horizontal_deg * kPi / 180.0;
+  f.fov_vertical_rad = p.fov_vertical_deg * kPi / 180.0;
   f.K = {g.sensor.fx, 0, g.sensor.cx, 0, g.sensor.fy, g.sensor.cy, 0, 0, 1};
   f.distortion = {p.k1, p.k2};
   const std::size_t n = f.size();

@@ -4,13 +4,14 @@
 
 #include "engine/scenario.h"
 #include "engine/scenario_writer.h"
+#include "interfaces/units.h"
 
 namespace vtr {
 namespace {
 
 double vertical_fov_for_square_pixels(double fov_h_deg, int width, int height) {
-  const double half_h = fov_h_deg * M_PI / 360.0;
-  return 2.0 * std::atan(std::tan(half_h) * height / width) * 180.0 / M_PI;
+  const double half_h = fov_h_deg * kPi / 360.0;
+  return 2.0 * std::atan(std::tan(half_h) * height / width) * 180.0 / kPi;
 }
 
 bool divides_physics_rate(double rate_hz, double dt_s) {

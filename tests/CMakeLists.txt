@@ -150,6 +150,8 @@ vtr_test(pixel_ray_test interfaces/pixel_ray_test.cc LIBS vtr_interfaces)
 # Mirrored header tests: interfaces, models, sensors and engine headers that had none.
 vtr_test(frames_test interfaces/frames_test.cc LIBS vtr_interfaces)
 vtr_test(lidar_truth_test interfaces/lidar_truth_test.cc LIBS vtr_interfaces)
+vtr_test(units_test interfaces/units_test.cc LIBS vtr_interfaces)
+vtr_test(pinhole_test interfaces/pinhole_test.cc LIBS vtr_interfaces)
 vtr_test(builtin_models_test models/builtin_models_test.cc LIBS vtr_models)
 vtr_test(drogue_target_test models/drogue_target_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(scripted_part_test models/scripted_part_test.cc LIBS vtr_models LABELS physics)

@@ -1,4 +1,5 @@
 #include "engine/render/range_renderer.h"
+#include "interfaces/pinhole.h"
 
 #include <cmath>
 
@@ -8,7 +9,7 @@ PinholeCamera pinhole_from_fov(int width, int height, double fov_horizontal_rad)
   PinholeCamera c;
   c.width = width;
   c.height = height;
-  c.fx = (width / 2.0) / std::tan(fov_horizontal_rad / 2.0);
+  c.fx = focal_length_px(width, fov_horizontal_rad);
   c.fy = c.fx;
   c.cx = width / 2.0;
   c.cy = height / 2.0;
