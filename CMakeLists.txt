@@ -57,3 +57,5 @@ endif()
 
 # The flight-code dependency rule of DESIGN.md: fail the configure step if it is ever broken.
 vtr_check_flight_code_dependencies(vtr_interfaces vtr_perception vtr_controllers)
+# The tools sit above the simulation core: the core, models and sensors link none of them.
+vtr_check_core_links_no_tools(vtr_engine vtr_render vtr_models vtr_sensors)

@@ -49,3 +49,18 @@ function(vtr_check_flight_code_dependencies)
     endforeach()
   endforeach()
 endfunction()
+
+# Fails configuration when the simulation core (world, scenario, runner, renderer) or the models
+# and sensors built on it can reach one of the engine's tools: sweep, dataset, report, plot.
+function(vtr_check_core_links_no_tools)
+  set(forbidden_regex "(^vtr_sweep$|^vtr_dataset$|^vtr_report$|^vtr_plot$|[Pp][Ll][Pp][Ll][Oo][Tt])")
+  foreach(target ${ARGN})
+    _vtr_collect_links(${target} reached)
+    foreach(dep ${reached})
+      if(dep MATCHES "${forbidden_regex}")
+        message(FATAL_ERROR "Layering broken (DESIGN.md): core target '${target}' links the tool '${dep}'. "
+                            "The tools (engine/sweep, dataset, report, plot) sit above the core; link them from apps/ or pipelines/.")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()

@@ -8,4 +8,4 @@ vtr_library(vtr_sensors
   lidar_frame_io.cc
   png_encoder.cc
   sensor_mount.cc)
-target_link_libraries(vtr_sensors PUBLIC vtr_interfaces vtr_engine Eigen3::Eigen PRIVATE vtr_plot PNG::PNG)
+target_link_libraries(vtr_sensors PUBLIC vtr_interfaces vtr_engine Eigen3::Eigen PRIVATE PNG::PNG)

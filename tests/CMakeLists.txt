@@ -48,6 +48,11 @@ add_dependencies(determinism_test vtr)
 add_test(NAME flight_code_includes
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_flight_code_includes.cmake)
 set_tests_properties(flight_code_includes PROPERTIES LABELS dependency-rule)
+# The tools (engine/sweep, dataset, report, plot) sit above the core (the CMake link check runs at
+# configure, vtr_check_core_links_no_tools).
+add_test(NAME core_includes_no_tools
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+set_tests_properties(core_includes_no_tools PROPERTIES LABELS dependency-rule)
 
 # Formatting follows the repository's .clang-format.
 find_program(CLANG_FORMAT clang-format)
