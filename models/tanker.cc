@@ -53,10 +53,13 @@ TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const TankerParams& p = entity.params.get<TankerParams>();
   const double yaw = deg_to_rad(90.0 - p.heading_deg);
-  // The tanker flies through the environment's air: the world (its trim frame) moves at the
-  // airspeed along the heading, at the tanker's altitude.
+  // The tanker flies through the environment's air at its true airspeed: the world (its trim
+  // frame) moves with the steady wind plus the airspeed along the heading, at the tanker's
+  // altitude, so the air streams past at exactly airspeed_mps whatever the wind (a steady wind
+  // only changes the ground track, which nothing in the trim frame sees).
   const Eigen::Matrix3d R_WT = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  world.port<AirMass>("air")->set_frame_motion(p.altitude_m, p.airspeed_mps * R_WT.col(0), R_WT);
+  world.port<AirMass>("air")->set_frame_motion(
+      p.altitude_m, scenario.environment.wind.velocity_mps + p.airspeed_mps * R_WT.col(0), R_WT);
 
   EntitySpec level = entity;
   level.pose.rpy_deg = {0.0, 0.0, rad_to_deg(yaw)};

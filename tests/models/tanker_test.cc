@@ -93,14 +93,20 @@ TEST(Tanker, FliesThroughTheAirAtItsAirspeedAlongItsHeading) {
   EXPECT_NEAR(air->properties({0, 0, 0}).density_kgpm3, 0.73643, 1e-3);
 }
 
-TEST(Tanker, SteadyWindAddsToTheRelativeAir) {
-  // The trim frame moves at airspeed * heading through the earth-fixed air; a steady wind adds to
-  // what streams past: air in W = wind - 120 (1, 0, 0) for heading 90.
-  const Built b = build(tanker_scenario("{}", "environment: {wind: {velocity_mps: [0, 6, 0]}}\n"));
-  const auto air = b.world->port<AirMass>("air");
-  ASSERT_NE(air, nullptr);
-  b.world->step();
-  EXPECT_NEAR((air->velocity_W_mps({0, 0, 0}) - Eigen::Vector3d(-120, 6, 0)).norm(), 0.0, 1e-12);
+TEST(Tanker, FliesAtItsTrueAirspeedWhateverTheSteadyWind) {
+  // airspeed_mps is true airspeed: the trim frame moves with the wind plus 120 m/s along the
+  // heading (90 deg: world +x), so the air streams past at -120 (1, 0, 0) with or without a
+  // 6 m/s crosswind, and the Dryden carrier speed is 120 m/s.
+  for (const char* environment : {"", "environment: {wind: {velocity_mps: [0, 6, 0]}}\n",
+                                  "environment: {wind: {velocity_mps: [-20, 0, 3]}}\n"}) {
+    const Built b = build(tanker_scenario("{}", environment));
+    const auto air = b.world->port<AirMass>("air");
+    ASSERT_NE(air, nullptr);
+    b.world->step();
+    EXPECT_NEAR((air->velocity_W_mps({0, 0, 0}) - Eigen::Vector3d(-120, 0, 0)).norm(), 0.0, 1e-12)
+        << environment;
+    EXPECT_NEAR(air->airspeed_mps(), 120.0, 1e-12) << environment;
+  }
 }
 
 TEST(Tanker, PortCarriesTheHoseExitInTheTankerFrame) {
