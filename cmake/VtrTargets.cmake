@@ -36,31 +36,32 @@ function(_vtr_collect_links target out_var)
   set(${out_var} ${seen} PARENT_SCOPE)
 endfunction()
 
-# Fails configuration when a flight-code target can reach the simulator or its libraries.
-function(vtr_check_flight_code_dependencies)
-  set(forbidden_regex "(^vtr_engine$|^vtr_render$|^vtr_models$|^vtr_sensors$|[Bb]ullet|OSMesa|[Oo]smesa|yaml-cpp|assimp|TinyGLTF|^GL$|OpenGL)")
+# Fails configuration when one of `targets` can reach a target or library whose name matches
+# `forbidden_regex`; `what` names the rule in the message.
+function(_vtr_check_unreachable what forbidden_regex why)
   foreach(target ${ARGN})
     _vtr_collect_links(${target} reached)
     foreach(dep ${reached})
       if(dep MATCHES "${forbidden_regex}")
-        message(FATAL_ERROR "Dependency rule broken (DESIGN.md): flight-code target '${target}' links '${dep}'. "
-                            "perception/ and controllers/ may use only Eigen, OpenCV, a point-cloud library and vtr_interfaces.")
+        message(FATAL_ERROR "${what} broken (DESIGN.md): '${target}' links '${dep}'. ${why}")
       endif()
     endforeach()
   endforeach()
 endfunction()
 
+# Fails configuration when a flight-code target can reach the simulator or its libraries.
+function(vtr_check_flight_code_dependencies)
+  _vtr_check_unreachable("Dependency rule"
+    "(^vtr_engine$|^vtr_render$|^vtr_models$|^vtr_sensors$|[Bb]ullet|OSMesa|[Oo]smesa|yaml-cpp|assimp|TinyGLTF|^GL$|OpenGL)"
+    "perception/ and controllers/ may use only Eigen, OpenCV, a point-cloud library and vtr_interfaces."
+    ${ARGN})
+endfunction()
+
 # Fails configuration when the simulation core (world, scenario, runner, renderer) or the models
 # and sensors built on it can reach one of the engine's tools: sweep, dataset, report, plot.
 function(vtr_check_core_links_no_tools)
-  set(forbidden_regex "(^vtr_sweep$|^vtr_dataset$|^vtr_report$|^vtr_plot$|[Pp][Ll][Pp][Ll][Oo][Tt])")
-  foreach(target ${ARGN})
-    _vtr_collect_links(${target} reached)
-    foreach(dep ${reached})
-      if(dep MATCHES "${forbidden_regex}")
-        message(FATAL_ERROR "Layering broken (DESIGN.md): core target '${target}' links the tool '${dep}'. "
-                            "The tools (engine/sweep, dataset, report, plot) sit above the core; link them from apps/ or pipelines/.")
-      endif()
-    endforeach()
-  endforeach()
+  _vtr_check_unreachable("Layering"
+    "(^vtr_sweep$|^vtr_dataset$|^vtr_report$|^vtr_plot$|[Pp][Ll][Pp][Ll][Oo][Tt])"
+    "The tools (engine/sweep, dataset, report, plot) sit above the core; link them from apps/ or pipelines/."
+    ${ARGN})
 endfunction()

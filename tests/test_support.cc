@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/spawn.h"
 #include "models/builtin_models.h"
 #include "pipelines/builtin_pipelines.h"
 #include "sensors/builtin_sensors.h"
@@ -74,6 +75,30 @@ int run_shell(const std::string& command, std::string* out) {
   const int status = ::pclose(pipe);
   if (out != nullptr) *out = text;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+SpawnedScenario spawn_text(const std::string& yaml) {
+  SpawnedScenario out{load_text(yaml), nullptr};
+  out.world = std::make_unique<World>(out.scenario.physics);
+  spawn_entities(out.scenario, extensions(), *out.world);
+  return out;
+}
+
+void dotted_keys(const YAML::Node& node, const std::string& prefix, std::set<std::string>& out) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = prefix + it->first.Scalar();
+    out.insert(key);
+    if (it->second.IsMap()) dotted_keys(it->second, key + ".", out);
+  }
+}
+
+YAML::Node node_at_path(const YAML::Node& node, const std::string& dotted) {
+  // Const lookups: no key is added, and assigning a YAML::Node handle would overwrite the node
+  // it refers to.
+  const std::size_t dot = dotted.find('.');
+  const YAML::Node child = node[dotted.substr(0, dot)];
+  if (dot == std::string::npos || !child.IsDefined()) return child;
+  return node_at_path(child, dotted.substr(dot + 1));
 }
 
 }  // namespace vtr::test

@@ -12,6 +12,7 @@
 
 #include "engine/input_error.h"
 #include "engine/params.h"
+#include "tests/test_support.h"
 
 namespace vtr {
 namespace {
@@ -43,28 +44,6 @@ ConfigNode params_node(const std::string& yaml) {
 // The minimal params mapping of each type: its required keys only.
 std::string minimal_params(const std::string& type) {
   return type == "hose_drogue" ? "{tanker: tanker}" : "{}";
-}
-
-// Dotted paths of the leaves of a resolved params mapping.
-void leaf_keys(const YAML::Node& node, const std::string& prefix, std::set<std::string>& out) {
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string key = prefix + it->first.Scalar();
-    if (it->second.IsMap()) {
-      out.insert(key);  // describe lists a group as a row of its own
-      leaf_keys(it->second, key + ".", out);
-    } else {
-      out.insert(key);
-    }
-  }
-}
-
-// The node at a dotted path (const lookups: no key is added, and assigning a YAML::Node handle
-// would overwrite the node it refers to).
-YAML::Node at_path(const YAML::Node& node, const std::string& dotted) {
-  const std::size_t dot = dotted.find('.');
-  const YAML::Node child = node[dotted.substr(0, dot)];
-  if (dot == std::string::npos || !child.IsDefined()) return child;
-  return at_path(child, dotted.substr(dot + 1));
 }
 
 TEST(BuiltinModels, RegistersExactlyTheShippedModelTypes) {
@@ -128,13 +107,13 @@ TEST(BuiltinModels, DescribedDefaultsAreWhatResolvingEmptyParamsGives) {
     const YAML::Node yaml = resolved.yaml();
     ASSERT_TRUE(yaml.IsMap()) << name;
     std::set<std::string> emitted;
-    leaf_keys(yaml, "", emitted);
+    test::dotted_keys(yaml, "", emitted);
     std::set<std::string> described;
     for (const ParamRow& row : type->describe()) {
       // An optional number without a default is left out of the resolved YAML.
       if (row.type == "number (optional)" && row.default_value.empty()) continue;
       described.insert(row.key);
-      const YAML::Node value = at_path(yaml, row.key);
+      const YAML::Node value = test::node_at_path(yaml, row.key);
       ASSERT_TRUE(value.IsDefined()) << name << "." << row.key;
       if (row.type == "number" || row.type == "integer") {
         EXPECT_DOUBLE_EQ(value.as<double>(), YAML::Load(row.default_value).as<double>())

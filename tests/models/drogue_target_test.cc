@@ -40,20 +40,8 @@ RadialExtent radial_extent(const TriangleMesh& mesh, double x_lo, double x_hi) {
   return e;
 }
 
-struct Built {
-  Scenario scenario;
-  std::unique_ptr<World> world;
-};
-
-Built build(const std::string& yaml) {
-  Built b{test::load_text(yaml), nullptr};
-  b.world = std::make_unique<World>(b.scenario.physics);
-  spawn_entities(b.scenario, test::extensions(), *b.world);
-  return b;
-}
-
 TEST(DrogueTarget, MockDrogueRingsMatchItsParamsAndItsMesh) {
-  const Built b = build(R"(
+  const test::SpawnedScenario b = test::spawn_text(R"(
 name: mock
 materials:
   tape: {reflectivity: 0.9, retroreflective: true}
@@ -105,7 +93,7 @@ entities:
 }
 
 TEST(DrogueTarget, Ma3DrogueScalesItsBandWithTheDiameter) {
-  const Built b = build(R"(
+  const test::SpawnedScenario b = test::spawn_text(R"(
 name: ma3
 entities:
   - name: d
@@ -138,7 +126,7 @@ entities:
 }
 
 TEST(DrogueTarget, HoseDrogueRingFacesAftTowardTheReceiver) {
-  const Built b = build(R"(
+  const test::SpawnedScenario b = test::spawn_text(R"(
 name: hose
 physics: {dt_s: 0.002}
 world:

@@ -27,18 +27,6 @@ std::string tanker_scenario(const std::string& params, const std::string& enviro
          params + "\n";
 }
 
-struct Built {
-  Scenario scenario;
-  std::unique_ptr<World> world;
-};
-
-Built build(const std::string& yaml) {
-  Built b{test::load_text(yaml), nullptr};
-  b.world = std::make_unique<World>(b.scenario.physics);
-  spawn_entities(b.scenario, test::extensions(), *b.world);
-  return b;
-}
-
 // Unit vector of a compass heading in the world (0 north = +y, 90 east = +x).
 Eigen::Vector3d heading_vector(double heading_deg) {
   const double h = heading_deg * M_PI / 180.0;
@@ -47,7 +35,8 @@ Eigen::Vector3d heading_vector(double heading_deg) {
 
 TEST(Tanker, StandsStillAtItsPoseLevelAndFacingItsHeading) {
   for (const double heading : {0.0, 30.0, 90.0, 180.0, 270.0, -45.0}) {
-    const Built b = build(tanker_scenario("{heading_deg: " + std::to_string(heading) + "}"));
+    const test::SpawnedScenario b =
+        test::spawn_text(tanker_scenario("{heading_deg: " + std::to_string(heading) + "}"));
     const auto port = b.world->port<TankerPort>("tk");
     ASSERT_NE(port, nullptr);
     EXPECT_EQ(b.world->find_body("tk/body"), port->body);
@@ -68,7 +57,8 @@ TEST(Tanker, FliesThroughTheAirAtItsAirspeedAlongItsHeading) {
   // Heading 30, 150 m/s at 5000 m: the air in the trim frame moves at -150 m/s along the
   // heading; integrating it over 300 steps of 0.01 s, a parcel of air ends 450 m behind the
   // tanker, i.e. the tanker has flown 450 m along (sin 30, cos 30, 0) through the air.
-  const Built b = build(tanker_scenario("{heading_deg: 30, airspeed_mps: 150, altitude_m: 5000}"));
+  const test::SpawnedScenario b =
+      test::spawn_text(tanker_scenario("{heading_deg: 30, airspeed_mps: 150, altitude_m: 5000}"));
   const auto air = b.world->port<AirMass>("air");
   ASSERT_NE(air, nullptr);
   const auto port = b.world->port<TankerPort>("tk");
@@ -99,7 +89,7 @@ TEST(Tanker, FliesAtItsTrueAirspeedWhateverTheSteadyWind) {
   // 6 m/s crosswind, and the Dryden carrier speed is 120 m/s.
   for (const char* environment : {"", "environment: {wind: {velocity_mps: [0, 6, 0]}}\n",
                                   "environment: {wind: {velocity_mps: [-20, 0, 3]}}\n"}) {
-    const Built b = build(tanker_scenario("{}", environment));
+    const test::SpawnedScenario b = test::spawn_text(tanker_scenario("{}", environment));
     const auto air = b.world->port<AirMass>("air");
     ASSERT_NE(air, nullptr);
     b.world->step();
@@ -110,7 +100,8 @@ TEST(Tanker, FliesAtItsTrueAirspeedWhateverTheSteadyWind) {
 }
 
 TEST(Tanker, PortCarriesTheHoseExitInTheTankerFrame) {
-  const Built b = build(tanker_scenario("{heading_deg: 0, hose_exit_xyz_m: [-15, 1, -2]}"));
+  const test::SpawnedScenario b =
+      test::spawn_text(tanker_scenario("{heading_deg: 0, hose_exit_xyz_m: [-15, 1, -2]}"));
   const auto port = b.world->port<TankerPort>("tk");
   ASSERT_NE(port, nullptr);
   EXPECT_EQ(port->hose_exit_T_m, Eigen::Vector3d(-15, 1, -2));
@@ -120,7 +111,7 @@ TEST(Tanker, PortCarriesTheHoseExitInTheTankerFrame) {
 }
 
 TEST(Tanker, MeshIsTheAuthoredAirframeOrNothing) {
-  const Built seen = build(tanker_scenario("{}"));
+  const test::SpawnedScenario seen = test::spawn_text(tanker_scenario("{}"));
   const auto port = seen.world->port<TankerPort>("tk");
   ASSERT_NE(port, nullptr);
   const auto& mesh = seen.world->body_visual(port->body);
@@ -135,7 +126,7 @@ TEST(Tanker, MeshIsTheAuthoredAirframeOrNothing) {
   EXPECT_NEAR(mesh->bounds_min().z(), -2.3, 1e-4);
   EXPECT_EQ(seen.world->body_material(port->body), "default");
 
-  const Built hidden = build(tanker_scenario("{mesh: false}"));
+  const test::SpawnedScenario hidden = test::spawn_text(tanker_scenario("{mesh: false}"));
   EXPECT_EQ(hidden.world->body_visual(hidden.world->port<TankerPort>("tk")->body), nullptr);
 }
 

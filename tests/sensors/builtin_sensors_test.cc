@@ -14,6 +14,7 @@
 #include "engine/params.h"
 #include "engine/sensor_outputs.h"
 #include "sensors/flash_lidar_params.h"
+#include "tests/test_support.h"
 
 namespace vtr {
 namespace {
@@ -43,23 +44,6 @@ ConfigNode item_node(const std::string& yaml) {
 }
 
 const char* const kMinimalItem = "{name: lidar, type: flash_lidar, mount: {entity: robot}}";
-
-void leaf_keys(const YAML::Node& node, const std::string& prefix, std::set<std::string>& out) {
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string key = prefix + it->first.Scalar();
-    out.insert(key);
-    if (it->second.IsMap()) leaf_keys(it->second, key + ".", out);
-  }
-}
-
-// The node at a dotted path (const lookups: no key is added, and assigning a YAML::Node handle
-// would overwrite the node it refers to).
-YAML::Node at_path(const YAML::Node& node, const std::string& dotted) {
-  const std::size_t dot = dotted.find('.');
-  const YAML::Node child = node[dotted.substr(0, dot)];
-  if (dot == std::string::npos || !child.IsDefined()) return child;
-  return at_path(child, dotted.substr(dot + 1));
-}
 
 TEST(BuiltinSensors, RegistersExactlyTheShippedSensorTypes) {
   const Extensions e = registered();
@@ -112,12 +96,12 @@ TEST(BuiltinSensors, DescribedDefaultsAreWhatResolvingAMinimalItemGives) {
   EXPECT_EQ(resolved.get<FlashLidarParams>().mount_entity, "robot");
   const YAML::Node yaml = resolved.yaml();
   std::set<std::string> emitted;
-  leaf_keys(yaml, "", emitted);
+  test::dotted_keys(yaml, "", emitted);
   std::set<std::string> described;
   for (const ParamRow& row : type->describe()) {
     if (row.type == "number (optional)" && row.default_value.empty()) continue;
     described.insert(row.key);
-    const YAML::Node value = at_path(yaml, row.key);
+    const YAML::Node value = test::node_at_path(yaml, row.key);
     ASSERT_TRUE(value.IsDefined()) << row.key;
     if (row.type == "number" || row.type == "integer") {
       EXPECT_DOUBLE_EQ(value.as<double>(), YAML::Load(row.default_value).as<double>())
