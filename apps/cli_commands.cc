@@ -105,9 +105,26 @@ int validate_command(const std::string& scenario_argument, const std::vector<std
   ScenarioOverrides overrides;
   overrides.set = set;
   const Scenario scenario = load_named_scenario(scenario_argument, overrides, extensions);
-  std::cout << scenario_argument << ": ok (" << scenario.entities.size() << " entities, "
-            << scenario.sensors.size() << " sensors, " << scenario.pipelines.size()
-            << " pipelines, " << scenario.step_count() << " steps)" << std::endl;
+  // What the mesh loaders read past is shown here too, not only counted by the run.
+  std::size_t warnings = 0;
+  for (const EntitySpec& entity : scenario.entities) {
+    if (!entity.shape || !entity.shape->mesh) continue;
+    for (const std::string& warning : entity.shape->mesh->load_warnings) {
+      std::cerr << "vtr: warning: mesh_load: entity '" << entity.name << "' ("
+                << entity.shape->mesh_file << "): " << warning << '\n';
+      ++warnings;
+    }
+  }
+  const auto count = [](std::size_t n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  std::cout << scenario_argument << ": ok ("
+            << count(scenario.entities.size(), "entity", "entities") << ", "
+            << count(scenario.sensors.size(), "sensor", "sensors") << ", "
+            << count(scenario.pipelines.size(), "pipeline", "pipelines") << ", "
+            << count(static_cast<std::size_t>(scenario.step_count()), "step", "steps")
+            << (warnings > 0 ? ", " + count(warnings, "warning", "warnings") : std::string()) << ")"
+            << std::endl;
   return 0;
 }
 

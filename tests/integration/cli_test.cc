@@ -117,6 +117,26 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
   EXPECT_NE(ok.find("ok (7 entities"), std::string::npos) << ok;
 }
 
+TEST(Cli, ValidateShowsWhatTheMeshLoaderReadPastAndCountsInTheSingular) {
+  // A tetrahedron with an extra POINTS primitive (tests/data/meshes): valid, with one warning.
+  const std::string dir = test::make_temp_dir("cli-validate-warn");
+  std::ofstream(dir + "/s.yaml") << "name: w\nduration_s: 0.002\nentities:\n"
+                                 << "  - name: thing\n    shape: {mesh: {file: "
+                                 << VTR_TEST_DATA_DIR << "/meshes/tetrahedron_with_points.gltf}}\n";
+  std::string out;
+  ASSERT_EQ(test::run_shell(kVtr + " validate " + dir + "/s.yaml 2>&1", &out), 0) << out;
+  EXPECT_NE(out.find("vtr: warning: mesh_load: entity 'thing' ("), std::string::npos) << out;
+  EXPECT_NE(out.find("a primitive of mode 0 (not TRIANGLES, 4) was skipped"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find(": ok (1 entity, 0 sensors, 0 pipelines, 1 step, 1 warning)"),
+            std::string::npos)
+      << out;
+  // The run counts it in summary.json.
+  ASSERT_EQ(test::run_shell(kVtr + " run " + dir + "/s.yaml --out " + dir + "/run 2>/dev/null"), 0);
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(summary["warnings"], nlohmann::json({{"mesh_load", 1}}));
+}
+
 TEST(Cli, SigintEndsTheRunAsInterruptedWithCompleteFiles) {
   const std::string dir = test::make_temp_dir("cli-int") + "/run";
   // 10^5 s of simulated time (5e7 steps) takes far longer than the 3 s before SIGINT arrives
