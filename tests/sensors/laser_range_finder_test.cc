@@ -33,26 +33,27 @@ sensors:
     rate_hz: 10
 )";
 
-// Keeps every reading it sees through the typed port.
+// Keeps every reading it sees through the typed port, in a vector the test owns (the run
+// destroys its pipelines before run_scenario returns).
 class ReadingLog final : public SimPipeline {
  public:
-  explicit ReadingLog(const SimSensor& sensor)
-      : reading_(sensor.outputs().latest<RangeReading>()), sensor_(sensor) {}
+  ReadingLog(const SimSensor& sensor, std::vector<RangeReading>& readings)
+      : reading_(sensor.outputs().latest<RangeReading>()), sensor_(sensor), readings_(readings) {}
   const std::string& name() const override { return name_; }
   void after_step(World&) override {
     if (sensor_.frame_count() != seen_) {
       seen_ = sensor_.frame_count();
-      readings.push_back(*reading_);
+      readings_.push_back(*reading_);
     }
   }
   bool finished() const override { return false; }
   nlohmann::json finish(const World&) override { return nlohmann::json::object(); }
-  std::vector<RangeReading> readings;
 
  private:
   std::string name_ = "log";
   const RangeReading* reading_;
   const SimSensor& sensor_;
+  std::vector<RangeReading>& readings_;
   std::uint64_t seen_ = 0;
 };
 
@@ -61,27 +62,24 @@ TEST(LaserRangeFinder, RangeToAWallThroughTheTypedPort) {
   ASSERT_EQ(s.sensors[0].outputs, std::vector<std::string>{"range_reading"});
   RunOptions options;
   options.run_dir = test::make_temp_dir("lrf");
-  ReadingLog* log = nullptr;
+  std::vector<RangeReading> readings;
   options.extra_pipelines = [&](World&, const PipelineRuntime& runtime) {
     std::vector<std::unique_ptr<SimPipeline>> out;
     const SimSensor* sensor = runtime.find_sensor("lrf");
     EXPECT_NE(sensor, nullptr);
     EXPECT_EQ(sensor->outputs().latest<FlashLidarFrame>(), nullptr);  // not its kind
-    auto pipeline = std::make_unique<ReadingLog>(*sensor);
-    log = pipeline.get();
-    out.push_back(std::move(pipeline));
+    out.push_back(std::make_unique<ReadingLog>(*sensor, readings));
     return out;
   };
   const RunSummary summary = run_scenario(s, test::extensions(), options);
   ASSERT_EQ(summary.outcome, "ok") << summary.message;
-  ASSERT_NE(log, nullptr);
-  ASSERT_EQ(log->readings.size(), 11u);  // t = 0, 0.1, ..., 1.0
-  for (const RangeReading& r : log->readings) {
+  ASSERT_EQ(readings.size(), 11u);  // t = 0, 0.1, ..., 1.0
+  for (const RangeReading& r : readings) {
     ASSERT_TRUE(r.valid);
     EXPECT_NEAR(r.true_range_m, 4.8, 1e-3);  // wall face 5 m, mount 0.2 m ahead of the post
     EXPECT_EQ(r.range_m, r.true_range_m);    // sigma_m 0
   }
-  EXPECT_EQ(log->readings.back().sequence, 10u);
+  EXPECT_EQ(readings.back().sequence, 10u);
 }
 
 TEST(LaserRangeFinder, FramesItsPeriodAskedForButItsStrideMissedAreCountedInTheSummary) {
