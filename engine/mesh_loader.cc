@@ -75,16 +75,27 @@ class AccessorReader {
         tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor_->componentType)));
     components_ = static_cast<std::size_t>(
         tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor_->type)));
-    stride_ = view.byteStride ? view.byteStride : component_size_ * components_;
-    const std::size_t offset = view.byteOffset + accessor_->byteOffset;
-    const std::size_t needed = accessor_->count == 0 ? 0
-                                                     : offset + stride_ * (accessor_->count - 1) +
-                                                           component_size_ * components_;
-    if (component_size_ == 0 || components_ == 0 || needed > buffer.data.size() ||
-        needed > view.byteOffset + view.byteLength + accessor_->byteOffset) {
-      mesh_error(path, key_path, "glTF accessor reads past the end of its buffer");
+    const std::size_t element = component_size_ * components_;
+    stride_ = view.byteStride ? view.byteStride : element;
+    // The accessor's elements must lie inside its view and the view inside the buffer. Every
+    // sum and product is checked before it is formed: counts and offsets come from the file.
+    const std::size_t view_end = view.byteLength > buffer.data.size() ||
+                                         view.byteOffset > buffer.data.size() - view.byteLength
+                                     ? 0
+                                     : view.byteOffset + view.byteLength;
+    const bool inside =
+        component_size_ != 0 && components_ != 0 && view_end != 0 &&
+        accessor_->byteOffset <= view_end - view.byteOffset &&
+        (accessor_->count == 0 ||
+         (element <= view_end - view.byteOffset - accessor_->byteOffset &&
+          accessor_->count - 1 <=
+              (view_end - view.byteOffset - accessor_->byteOffset - element) / stride_));
+    if (!inside) {
+      mesh_error(path, key_path,
+                 "glTF accessor " + std::to_string(accessor_index) + " (count " +
+                     std::to_string(accessor_->count) + ") reads past the end of its bufferView");
     }
-    data_ = buffer.data.data() + offset;
+    data_ = buffer.data.data() + view.byteOffset + accessor_->byteOffset;
   }
 
   std::size_t count() const { return accessor_->count; }

@@ -75,6 +75,37 @@ TEST(MeshLoader, MissingAndMalformedFilesAreInputErrors) {
   EXPECT_NE(error_of(dir + "/folder.obj").find("not a regular file"), std::string::npos);
 }
 
+// The tetrahedron glTF with one text replacement (which must occur exactly once), written to a
+// temp file; returns its path.
+std::string edited_tetrahedron(const std::string& from, const std::string& to) {
+  std::ifstream in(kMeshes + "tetrahedron.gltf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string path = test::make_temp_dir("mesh_edit") + "/edited.gltf";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(MeshLoader, AccessorsPastTheirBufferAreInputErrorsWithoutOverflow) {
+  // The index accessor holds 12 uint16 (24 bytes, view 0). 13 reads 2 bytes past the view; a
+  // count near 2^64 / 7 made offset + stride * (count - 1) wrap round and pass the old check.
+  EXPECT_NO_THROW(
+      load_mesh_file(edited_tetrahedron("\"count\": 12", "\"count\": 12"), {1, 1, 1}, "k"));
+  for (const char* count : {"13", "1537228672809129302", "18446744073709551615"}) {
+    const std::string error =
+        error_of(edited_tetrahedron("\"count\": 12", std::string("\"count\": ") + count));
+    EXPECT_NE(error.find("reads past the end of its bufferView"), std::string::npos)
+        << count << ": " << error;
+  }
+  // A view that itself runs past the 72-byte buffer.
+  const std::string view = error_of(edited_tetrahedron(
+      "\"byteOffset\": 24,\n   \"byteLength\": 48", "\"byteOffset\": 40,\n   \"byteLength\": 48"));
+  EXPECT_NE(view.find("reads past the end"), std::string::npos) << view;
+}
+
 TEST(MeshLoader, CleanFilesLoadWithoutWarnings) {
   EXPECT_TRUE(load_mesh_file(kMeshes + "tetrahedron.gltf", {1, 1, 1}, "k").load_warnings.empty());
   EXPECT_TRUE(load_mesh_file(kMeshes + "cube.obj", {1, 1, 1}, "k").load_warnings.empty());
