@@ -116,7 +116,14 @@ int collect_command(const std::string& sweep_dir, const std::vector<std::string>
   }
   std::size_t copied = 0;
   for (const std::string& other : shard_dirs) {
-    const SweepPlan theirs = read_sweep_manifest(other);
+    SweepPlan theirs;
+    try {
+      theirs = read_sweep_manifest(other);
+    } catch (const std::runtime_error& e) {
+      SourceLocation loc;
+      loc.file = other;
+      throw InputError(loc, "", e.what());
+    }
     if (theirs.runs.size() != plan.runs.size() ||
         (!theirs.runs.empty() && theirs.runs.back().id != plan.runs.back().id)) {
       SourceLocation loc;

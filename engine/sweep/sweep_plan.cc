@@ -34,6 +34,13 @@ std::string sweep_run_id(const std::string& scenario, const std::vector<std::str
   return hex;
 }
 
+bool is_sweep_run_id(const std::string& id) {
+  if (id.size() != 16) return false;
+  for (const char c : id)
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  return true;
+}
+
 bool in_shard(std::size_t index, int shard, int count) {
   return static_cast<int>(index % static_cast<std::size_t>(count)) == shard - 1;
 }

@@ -40,6 +40,9 @@ SweepPlan plan_sweep(const SweepSpec& spec);
 /// digits.
 std::string sweep_run_id(const std::string& scenario, const std::vector<std::string>& overrides,
                          std::optional<std::uint64_t> seed);
+/// True for a run id as sweep_run_id makes them: exactly 16 lower-case hex digits (so an id read
+/// back from a manifest can never name a path outside runs/).
+bool is_sweep_run_id(const std::string& id);
 
 /// True when `index` belongs to shard `shard` (1-based) of `count`: index % count == shard - 1.
 bool in_shard(std::size_t index, int shard, int count);

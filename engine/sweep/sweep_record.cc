@@ -9,6 +9,7 @@
 
 #include "engine/atomic_file.h"
 #include "engine/number_format.h"
+#include "engine/sweep/sweep_spec.h"
 
 namespace vtr {
 namespace {
@@ -121,28 +122,57 @@ void write_sweep_manifest(const SweepPlan& plan, const std::string& sweep_dir) {
 }
 
 SweepPlan read_sweep_manifest(const std::string& sweep_dir) {
-  const std::string text = read_all(sweep_dir + "/manifest.json");
+  const std::string file = sweep_dir + "/manifest.json";
+  const std::string text = read_all(file);
   const nlohmann::json manifest = nlohmann::json::parse(text, nullptr, false);
   if (text.empty() || manifest.is_discarded() || !manifest.is_object() ||
       manifest.value("format", "") != "vtr-sweep-manifest-1")
     throw std::runtime_error(sweep_dir + ": not a sweep directory (no readable manifest.json)");
-  SweepPlan plan;
-  plan.spec.name = manifest.at("name").get<std::string>();
-  plan.spec.file = manifest.at("sweep_file").get<std::string>();
-  plan.spec.scenario = manifest.at("scenario").get<std::string>();
-  plan.spec.scenario_path = manifest.at("scenario_path").get<std::string>();
-  plan.spec.set = manifest.at("set").get<std::vector<std::string>>();
-  plan.axes = manifest.at("axes").get<std::vector<std::string>>();
-  for (const nlohmann::json& item : manifest.at("runs")) {
-    SweepRun run;
-    run.index = item.at("index").get<std::size_t>();
-    run.id = item.at("id").get<std::string>();
-    if (!item.at("seed").is_null()) run.seed = item.at("seed").get<std::uint64_t>();
-    for (const std::string& axis : plan.axes)
-      run.params.emplace_back(axis, item.at("params").at(axis).get<std::string>());
-    plan.runs.push_back(std::move(run));
+  // Every field is checked for its type and, where it becomes a path, for its shape: a manifest
+  // is user-editable input, and a run id of "../x" must never reach the file system.
+  std::string key = "name";
+  try {
+    SweepPlan plan;
+    plan.spec.name = manifest.at("name").get<std::string>();
+    if (!is_sweep_name(plan.spec.name))
+      throw std::runtime_error("expected a sweep name of letters, digits, '_' and '-'");
+    key = "sweep_file";
+    plan.spec.file = manifest.at(key).get<std::string>();
+    key = "scenario";
+    plan.spec.scenario = manifest.at(key).get<std::string>();
+    key = "scenario_path";
+    plan.spec.scenario_path = manifest.at(key).get<std::string>();
+    key = "set";
+    plan.spec.set = manifest.at(key).get<std::vector<std::string>>();
+    key = "axes";
+    plan.axes = manifest.at(key).get<std::vector<std::string>>();
+    key = "runs";
+    const nlohmann::json& runs = manifest.at(key);
+    if (!runs.is_array()) throw std::runtime_error("expected a list of runs");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const nlohmann::json& item = runs[i];
+      key = "runs[" + std::to_string(i) + "].index";
+      SweepRun run;
+      run.index = item.at("index").get<std::size_t>();
+      if (run.index != i)
+        throw std::runtime_error("expected " + std::to_string(i) + " (runs are listed in order)");
+      key = "runs[" + std::to_string(i) + "].id";
+      run.id = item.at("id").get<std::string>();
+      if (!is_sweep_run_id(run.id)) throw std::runtime_error("expected 16 hex digits");
+      key = "runs[" + std::to_string(i) + "].seed";
+      if (!item.at("seed").is_null()) run.seed = item.at("seed").get<std::uint64_t>();
+      for (const std::string& axis : plan.axes) {
+        key = "runs[" + std::to_string(i) + "].params." + axis;
+        run.params.emplace_back(axis, item.at("params").at(axis).get<std::string>());
+      }
+      plan.runs.push_back(std::move(run));
+    }
+    return plan;
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error(file + ": " + key + ": missing or of the wrong type");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file + ": " + key + ": " + e.what());
   }
-  return plan;
 }
 
 const std::vector<std::string>& wall_clock_columns() {

@@ -45,6 +45,16 @@ std::vector<std::uint64_t> parse_seeds(const ConfigNode& node) {
 
 }  // namespace
 
+bool is_sweep_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 SweepSpec load_sweep_text(const std::string& text, const std::string& file_label,
                           const std::string& base_dir) {
   auto document = std::make_shared<ConfigDocument>();
@@ -54,8 +64,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& file_label
   SweepSpec spec;
   spec.file = file_label;
   spec.name = root.require<std::string>("name");
-  root.check(!spec.name.empty() && spec.name.find('/') == std::string::npos, "name",
-             "must be a non-empty name without '/'");
+  root.check(is_sweep_name(spec.name), "name",
+             "must be one or more of A-Z, a-z, 0-9, '_' and '-' (it names the sweep's directory)");
   const ConfigNode scenario = root.child("scenario");
   spec.scenario = scenario.as_string();
   const std::filesystem::path scenario_path = std::filesystem::path(base_dir) / spec.scenario;

@@ -23,6 +23,10 @@ struct SweepSpec {
   std::vector<std::uint64_t> seeds;     ///< run seeds; empty = the scenario's own seed
 };
 
+/// True for a usable sweep name: one or more of A-Z, a-z, 0-9, '_' and '-' (it names a
+/// directory, so "..", "." and anything with a separator are refused).
+bool is_sweep_name(const std::string& name);
+
 /// Reads and checks a sweep file. Throws InputError naming the file, line:column and key.
 SweepSpec load_sweep_file(const std::string& path);
 

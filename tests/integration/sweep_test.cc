@@ -4,12 +4,14 @@
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -142,6 +144,48 @@ TEST(Sweep, SlurmArrayScriptRunsItsShardIntoTheSharedDirectory) {
   }
   ASSERT_EQ(test::run_shell(kVtr + " collect " + dir + "/shared >/dev/null 2>&1"), 0);
   EXPECT_EQ(read_csv_file(dir + "/shared/results.csv").rows.size(), 6u);
+}
+
+TEST(Sweep, CollectRefusesAManifestWhoseRunsAreNotItsOwnAndTouchesNothing) {
+  // A real two-run sweep, its manifest then edited by hand three ways. collect must exit 2 with
+  // the manifest's key, and delete or write nothing, least of all outside the sweep.
+  const std::string dir = test::make_temp_dir("sweep-hostile");
+  const std::string sweep = write_sweep(dir, 1.0, "[30, 45]");
+  ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --out " + dir + "/s >/dev/null 2>&1"), 0);
+  const std::string original = test::read_file(dir + "/s/manifest.json");
+  const auto manifest = nlohmann::json::parse(original);
+  const std::string first_id = manifest["runs"][0]["id"];
+  fs::create_directories(dir + "/victim");
+  std::ofstream(dir + "/victim/keep.txt") << "mine\n";
+  const std::string results = test::read_file(dir + "/s/results.csv");
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> edit;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"id that climbs out", [](nlohmann::json& m) { m["runs"][0]["id"] = "../../victim"; },
+       "manifest.json: runs[0].id: expected 16 hex digits"},
+      {"index past the end", [](nlohmann::json& m) { m["runs"][1]["index"] = 7; },
+       "manifest.json: runs[1].index: expected 1 (runs are listed in order)"},
+      {"index of the wrong type", [](nlohmann::json& m) { m["runs"][0]["index"] = "zero"; },
+       "manifest.json: runs[0].index: missing or of the wrong type"},
+      {"name that climbs out", [](nlohmann::json& m) { m["name"] = ".."; },
+       "manifest.json: name: expected a sweep name"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json edited = manifest;
+    c.edit(edited);
+    std::ofstream(dir + "/s/manifest.json") << edited.dump();
+    std::string err;
+    EXPECT_EQ(test::run_shell(kVtr + " collect " + dir + "/s 2>&1 >/dev/null", &err), 2) << c.what;
+    EXPECT_NE(err.find(c.message), std::string::npos) << c.what << ": " << err;
+    EXPECT_EQ(test::read_file(dir + "/victim/keep.txt"), "mine\n") << c.what;
+    EXPECT_TRUE(fs::exists(dir + "/s/runs/" + first_id + "/summary.json")) << c.what;
+    EXPECT_EQ(test::read_file(dir + "/s/results.csv"), results) << c.what;
+  }
+  std::ofstream(dir + "/s/manifest.json") << original;
+  EXPECT_EQ(test::run_shell(kVtr + " collect " + dir + "/s >/dev/null 2>&1"), 0);
 }
 
 TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {

@@ -111,6 +111,15 @@ TEST(SweepPlan, RunIdsAreStableAcrossVersionsAndIgnoreOverrideOrder) {
   EXPECT_NE(sweep_run_id("s.yaml", {}, std::nullopt), sweep_run_id("s.yaml", {}, 1));
 }
 
+TEST(SweepPlan, RunIdsAreSixteenLowerCaseHexDigitsAndNothingElse) {
+  EXPECT_TRUE(is_sweep_run_id(sweep_run_id("s.yaml", {"a=1"}, 2)));
+  EXPECT_TRUE(is_sweep_run_id("0123456789abcdef"));
+  for (const char* bad :
+       {"", "0123456789abcde", "0123456789abcdef0", "0123456789ABCDEF", "../../victim00000",
+        "../../victim", "0123456789abcde/", "0123456789abcdeg"})
+    EXPECT_FALSE(is_sweep_run_id(bad)) << bad;
+}
+
 TEST(SweepPlan, AddingAnAxisValueKeepsTheIdsOfExistingRuns) {
   const std::string head = "name: t\nscenario: ../ground_test_fov30.yaml\ngrid:\n";
   const SweepPlan small =

@@ -69,6 +69,19 @@ TEST(SweepSpec, BadFilesNameTheLineAndKey) {
           .find("also a grid axis"),
       std::string::npos);
   EXPECT_NE(error_of("name: [t\n").find("bad_sweep.yaml:"), std::string::npos);
+  // The name is a directory name: ".." would put the sweep into the current directory.
+  for (const char* name : {"..", ".", "a/b", "a b", "\"\"", "x.y"}) {
+    EXPECT_NE(error_of(std::string("name: ") + name + "\nscenario: ../ground_test_fov30.yaml\n")
+                  .find("bad_sweep.yaml:1:7: name: must be one or more of A-Z"),
+              std::string::npos)
+        << name;
+  }
+}
+
+TEST(SweepSpec, SweepNamesAreLettersDigitsUnderscoresAndDashes) {
+  for (const char* good : {"a", "fov_noise", "Hose-Trail-2", "0"}) EXPECT_TRUE(is_sweep_name(good));
+  for (const char* bad : {"", ".", "..", "a/b", "a\\b", "a.b", "a b", "\xc3\xa9"})
+    EXPECT_FALSE(is_sweep_name(bad)) << bad;
 }
 
 }  // namespace
