@@ -56,8 +56,41 @@ TEST(AtomicFile, WriteFileAtomicThrowsWithThePath) {
     FAIL() << "no throw";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos)
+        << e.what();  // the OS reason, not just "failed"
   }
   EXPECT_FALSE(fs::exists(path));
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, AFullDiskLeavesNothingUnderTheFinalName) {
+  // /dev/full fails every write with ENOSPC: the streamed file's .partial is a link to it.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const fs::path dir = fresh_dir("full");
+  const fs::path path = dir / "truth.csv";
+  fs::create_symlink("/dev/full", dir / "truth.csv.partial");
+  StreamedFile file(path.string());
+  file.stream() << std::string(100000, 'x') << '\n';  // more than one buffer
+  try {
+    file.commit();
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    // The OS reason is given when the failing write is the flush itself; a write that failed
+    // earlier, inside the stream's buffer, leaves only "write failed" (issue 15 item 7).
+    const std::string expected = "cannot write " + (dir / "truth.csv.partial").string() + ": ";
+    EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path));  // never renamed
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, TwoWritersOfOnePathDoNotShareATempFile) {
+  // Each write has its own temp name; the last rename wins whole, and no temp is left behind.
+  const fs::path dir = fresh_dir("two");
+  const std::string path = (dir / "x.json").string();
+  for (int i = 0; i < 50; ++i) write_file_atomic(path, std::string(1000 + i, 'a' + i % 26));
+  EXPECT_EQ(slurp(path), std::string(1049, 'a' + 49 % 26));
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"x.json"});
   fs::remove_all(dir);
 }
 
