@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
@@ -53,6 +55,21 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
     return dir;
   }
   const std::string dir = command.out_dir;
+  // --out must be (or become) a directory: a file, a path under a file or an unwritable place is
+  // bad input (exit 2), found before anything is written.
+  SourceLocation out_location;
+  out_location.file = dir;
+  for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec)) {
+        throw InputError(out_location, "--out",
+                         (p == fs::path(dir) ? std::string("is a file, not a directory")
+                                             : "lies under the file " + p.string()));
+      }
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
   if (fs::exists(dir + "/summary.json", ec)) {
     if (!command.overwrite) {
       SourceLocation loc;
@@ -64,6 +81,11 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
     for (const char* file : kRunFiles) fs::remove(dir + "/" + file, ec);
     for (const char* sub : kRunDirs) fs::remove_all(dir + "/" + sub, ec);
   }
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(out_location, "--out", "cannot create the directory: " + ec.message());
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(out_location, "--out",
+                     std::string("is not writable: ") + std::strerror(errno));
   return dir;
 }
 

@@ -1,6 +1,9 @@
 // `vtr`: the command-line front end of the virtual test range.
 #include <CLI/CLI.hpp>
+
+#include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 
 #include "apps/cli_commands.h"
@@ -24,6 +27,17 @@ extern "C" void request_stop(int) {
 int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  // A seed is a whole number 0 .. 2^64 - 1 as written: CLI11 alone would take "-1" (and any
+  // number past 2^64 - 1) as 2^64 - 1.
+  const CLI::Validator seed_text(
+      [](std::string& text) -> std::string {
+        const std::string why = "expected a whole number from 0 to 18446744073709551615";
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
+        errno = 0;
+        std::strtoull(text.c_str(), nullptr, 10);
+        return errno == ERANGE ? why : std::string();
+      },
+      "SEED");
   CLI::App app{"vtr - physics-based virtual test range for autonomous aerial refueling"};
   app.set_version_flag("--version", std::string("vtr ") + vtr::vtr_version());
   app.require_subcommand(1);
@@ -34,7 +48,8 @@ int main(int argc, char** argv) {
       "scenario", run.scenario,
       "Scenario YAML file or shipped scenario name (default: the built-in default)");
   run_app->add_option("--out", run.out_dir, "Run directory (default: runs/NAME-UTCTIME)");
-  run_app->add_option("--seed", run.seed, "Root random seed (overrides the scenario's seed)");
+  run_app->add_option("--seed", run.seed, "Root random seed (overrides the scenario's seed)")
+      ->check(seed_text);
   run_app->add_option("--set", run.set,
                       "Override a value: --set sensors.lidar.fov_deg=9 (repeatable)");
   run_app->add_flag("--overwrite", run.overwrite, "Replace a finished run in --out");
@@ -102,7 +117,8 @@ int main(int argc, char** argv) {
   dataset_app->add_option("--frames", dataset.frames, "Samples to write")->capture_default_str();
   dataset_app->add_option("--every", dataset.every, "Keep every K-th sensor frame")
       ->capture_default_str();
-  dataset_app->add_option("--seed", dataset.seed, "Root seed (episode e runs with seed + e)");
+  dataset_app->add_option("--seed", dataset.seed, "Root seed (episode e runs with seed + e)")
+      ->check(seed_text);
   dataset_app->add_option("--set", dataset.set, "Override a value (repeatable)");
   dataset_app->add_option("--randomize", dataset.randomize_file,
                           "YAML file with `axes:` (sweep syntax) drawn anew for every episode");

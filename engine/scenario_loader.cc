@@ -6,9 +6,13 @@
 
 #include "engine/did_you_mean.h"
 #include "engine/entity_loader.h"
+#include "engine/number_format.h"
 #include "engine/overrides.h"
 
 namespace vtr {
+namespace {
+constexpr double kMaxScenarioSteps = 1e12;  // 63 years at 500 Hz; far below int64's 9.2e18
+}  // namespace
 namespace {
 
 void check_unit_interval(const ConfigNode& node, const std::string& key, double value) {
@@ -41,7 +45,7 @@ PhysicsSpec load_physics(const ConfigNode& node) {
   node.expect_map();
   PhysicsSpec p;
   p.dt_s = node.get<double>("dt_s", p.dt_s);
-  node.check(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "must be within (0, 1] seconds");
+  node.check(p.dt_s >= 1e-6 && p.dt_s <= 1.0, "dt_s", "must be within [1e-6, 1] seconds");
   const std::int64_t substeps = node.get<std::int64_t>("substeps", p.substeps);
   node.check(substeps >= 1 && substeps <= 1000, "substeps", "must be a whole number in [1, 1000]");
   p.substeps = static_cast<int>(substeps);
@@ -164,6 +168,12 @@ Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocum
   top.check(s.duration_s > 0.0, "duration_s", "must be > 0 seconds");
   s.physics = load_physics(top.child_or_null("physics"));
   const double steps = s.duration_s / s.physics.dt_s;
+  // At least one step, and few enough that the step count is exact in an int64 (llround of a
+  // larger value overflows: 1e19 s used to run as "ok, 0 steps").
+  top.check(steps >= 1.0 - 1e-9, "duration_s",
+            "must be at least one physics step (dt_s = " + format_number(s.physics.dt_s) + " s)");
+  top.check(steps <= kMaxScenarioSteps, "duration_s",
+            "must be at most 1e12 physics steps (dt_s = " + format_number(s.physics.dt_s) + " s)");
   top.check(std::abs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps), "duration_s",
             "must be a whole number of physics.dt_s steps (dt_s = " +
                 std::to_string(s.physics.dt_s) + ")");

@@ -56,7 +56,7 @@ TEST(Overrides, ErrorsNameTheSetting) {
   bad_value.set = {"physics.dt_s=0"};
   const std::string m1 = test::load_error(kScenario, bad_value);
   EXPECT_NE(m1.find("(--set physics.dt_s=0)"), std::string::npos) << m1;
-  EXPECT_NE(m1.find("physics.dt_s: must be within (0, 1]"), std::string::npos) << m1;
+  EXPECT_NE(m1.find("physics.dt_s: must be within [1e-6, 1]"), std::string::npos) << m1;
 
   ScenarioOverrides missing_item;
   missing_item.set = {"entities.drouge.mass_kg=3"};

@@ -72,9 +72,16 @@ TEST(ScenarioValidation, OutOfRangeValues) {
   expect_error("name: a\nentities:\n  - name: b\n    shape: {box: {size_m: [1, -2, 1]}}\n",
                "test.yaml:4:27: entities.b.shape.box.size_m:", "every edge length must be > 0");
   expect_error("name: a\nphysics: {dt_s: 0}\n",
-               "test.yaml:2:17: physics.dt_s:", "must be within (0, 1]");
+               "test.yaml:2:17: physics.dt_s:", "must be within [1e-6, 1]");
   expect_error("name: a\nphysics: {dt_s: -0.01}\n",
-               "test.yaml:2:17: physics.dt_s:", "must be within (0, 1]");
+               "test.yaml:2:17: physics.dt_s:", "must be within [1e-6, 1]");
+  expect_error("name: a\nphysics: {dt_s: 1.0e-300}\n",
+               "test.yaml:2:17: physics.dt_s:", "must be within [1e-6, 1]");
+  // A step count that is not a usable int64 (llround overflow) or is zero.
+  expect_error("name: a\nduration_s: 1.0e19\n", "test.yaml:2:13: duration_s:",
+               "must be at most 1e12 physics steps (dt_s = 0.002 s)");
+  expect_error("name: a\nduration_s: 1.0e-9\n",
+               "test.yaml:2:13: duration_s:", "must be at least one physics step (dt_s = 0.002 s)");
   expect_error("name: a\nduration_s: .nan\n",
                "test.yaml:2:13: duration_s:", "expected a finite number");
   expect_error(

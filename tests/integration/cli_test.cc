@@ -99,7 +99,7 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
   std::string err;
   EXPECT_EQ(test::run_shell(kVtr + " run " + dir + "/bad.yaml --out " + dir + "/out 2>&1", &err),
             2);
-  EXPECT_NE(err.find(dir + "/bad.yaml:3:9: physics.dt_s: must be within (0, 1] seconds"),
+  EXPECT_NE(err.find(dir + "/bad.yaml:3:9: physics.dt_s: must be within [1e-6, 1] seconds"),
             std::string::npos)
       << err;
   EXPECT_FALSE(fs::exists(dir + "/out"));
@@ -115,6 +115,41 @@ TEST(Cli, BadInputExitsTwoWithLocationAndWritesNothing) {
   std::string ok;
   EXPECT_EQ(test::run_shell(kVtr + " validate falling_bodies", &ok), 0);
   EXPECT_NE(ok.find("ok (7 entities"), std::string::npos) << ok;
+}
+
+TEST(Cli, ValuesThatCannotBeRightExitTwoAndWriteNothing) {
+  // Issue 15 items 3-4: each used to run ("ok, 0 steps", seed 2^64 - 1) or fail with a library's
+  // text and exit 1.
+  const std::string dir = test::make_temp_dir("cli-bad-values");
+  std::ofstream(dir + "/a_file") << "x\n";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"--seed -1", "--seed: expected a whole number from 0 to 18446744073709551615"},
+      {"--seed 18446744073709551616", "--seed: expected a whole number from 0 to"},
+      {"--seed 1e3", "--seed: expected a whole number"},
+      {"--set duration_s=1e19", "duration_s: must be at most 1e12 physics steps (dt_s = 0.002 s)"},
+      {"--set duration_s=1e-9", "duration_s: must be at least one physics step (dt_s = 0.002 s)"},
+      {"--set physics.dt_s=1e-300", "physics.dt_s: must be within [1e-6, 1] seconds"},
+      {"--out " + dir + "/a_file", dir + "/a_file: --out: is a file, not a directory"},
+      {"--out " + dir + "/a_file/run", "--out: lies under the file " + dir + "/a_file"},
+  };
+  for (const Case& c : cases) {
+    std::string err;
+    const std::string out = c.args.rfind("--out", 0) == 0 ? "" : " --out " + dir + "/run";
+    EXPECT_EQ(test::run_shell(kVtr + " run falling_bodies " + c.args + out + " 2>&1", &err), 2)
+        << c.args;
+    EXPECT_NE(err.find(c.message), std::string::npos) << c.args << ": " << err;
+    EXPECT_FALSE(fs::exists(dir + "/run")) << c.args;
+  }
+  EXPECT_EQ(test::read_file(dir + "/a_file"), "x\n");
+  // The largest seed is a seed.
+  EXPECT_EQ(test::run_shell(kVtr +
+                            " run falling_bodies --seed 18446744073709551615 --set "
+                            "duration_s=0.002 --out " +
+                            dir + "/run >/dev/null 2>&1"),
+            0);
 }
 
 TEST(Cli, ValidateShowsWhatTheMeshLoaderReadPastAndCountsInTheSingular) {
