@@ -55,17 +55,25 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& settings,
         bool have_item = false;
         std::size_t found_index = 0;
         std::vector<std::string> names;
+        // A number segment is an index; one too large for any list matches no item.
+        const bool numeric = is_index(part);
+        const bool index_fits = numeric && part.size() <= 18;  // < 10^18: no overflow below
+        const std::size_t index = index_fits ? static_cast<std::size_t>(std::stoull(part)) : 0;
         for (std::size_t k = 0; k < current.size(); ++k) {
           YAML::Node item = current[k];
           const bool named = item.IsMap() && item["name"] && item["name"].IsScalar();
           if (named) names.push_back(item["name"].Scalar());
-          if ((named && item["name"].Scalar() == part) ||
-              (is_index(part) && std::stoul(part) == k)) {
+          if ((named && item["name"].Scalar() == part) || (index_fits && index == k)) {
             found.reset(item);
             have_item = true;
             found_index = k;
             break;
           }
+        }
+        if (!have_item && numeric && names.empty()) {
+          throw InputError(loc, walked,
+                           "index " + part + " is past the end of a list of " +
+                               std::to_string(current.size()) + " items");
         }
         if (!have_item) {
           throw InputError(loc, walked,

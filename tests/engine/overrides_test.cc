@@ -65,6 +65,18 @@ TEST(Overrides, ErrorsNameTheSetting) {
             std::string::npos)
       << m2;
 
+  // An index past the end of a vector, also one too large for any integer type (it used to
+  // escape as std::out_of_range from stoul, exit 1).
+  for (const char* index : {"3", "99999999999999999999999"}) {
+    ScenarioOverrides past_the_end;
+    past_the_end.set = {std::string("entities.drogue.pose.xyz_m.") + index + "=1"};
+    const std::string m = test::load_error(kScenario, past_the_end);
+    EXPECT_NE(m.find(std::string("entities.drogue.pose.xyz_m.") + index + ": index " + index +
+                     " is past the end of a list of 3 items"),
+              std::string::npos)
+        << m;
+  }
+
   ScenarioOverrides unknown_key;
   unknown_key.set = {"physics.dtt_s=0.1"};
   const std::string m3 = test::load_error(kScenario, unknown_key);
