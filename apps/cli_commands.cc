@@ -15,6 +15,7 @@
 #include "engine/input_error.h"
 #include "engine/runner.h"
 #include "engine/shipped_scenarios.h"
+#include "engine/stop_request.h"
 #include "pipelines/pixels_on_target.h"
 
 namespace vtr {
@@ -106,6 +107,7 @@ int run_command(const RunCommand& command, const std::atomic<bool>& stop) {
   overrides.set = command.set;
   overrides.seed = command.seed;
   const Scenario scenario = load_named_scenario(command.scenario, overrides, extensions);
+  throw_if_stop_requested("loading the scenario");  // a stop during loading writes nothing
   RunOptions options;
   options.run_dir = prepare_run_dir(command, scenario.name);
   options.stop = &stop;
@@ -127,6 +129,7 @@ int validate_command(const std::string& scenario_argument, const std::vector<std
   ScenarioOverrides overrides;
   overrides.set = set;
   const Scenario scenario = load_named_scenario(scenario_argument, overrides, extensions);
+  throw_if_stop_requested("validating the scenario");
   // What the mesh loaders read past is shown here too, not only counted by the run.
   std::size_t warnings = 0;
   for (const EntitySpec& entity : scenario.entities) {

@@ -9,6 +9,7 @@
 #include "engine/atomic_file.h"
 #include "engine/input_error.h"
 #include "engine/scenario_loader.h"
+#include "engine/stop_request.h"
 #include "engine/sweep/sweep_executor.h"
 #include "engine/sweep/sweep_record.h"
 
@@ -27,6 +28,7 @@ std::string self_executable() {
 void validate_runs(const SweepPlan& plan) {
   const Extensions extensions = builtin_extensions();
   for (const SweepRun& run : plan.runs) {
+    throw_if_stop_requested("validating the sweep's runs");
     ScenarioOverrides overrides;
     overrides.set = run.overrides(plan.spec);
     overrides.seed = run.seed;
@@ -45,7 +47,8 @@ void validate_runs(const SweepPlan& plan) {
       std::string params;
       for (const auto& [path, value] : run.params) params += " " + path + "=" + value;
       throw InputError(where, key,
-                       "run " + std::to_string(run.index) + " (" + params.substr(1) +
+                       "run " + std::to_string(run.index) + " (" +
+                           (params.empty() ? "the scenario as it is" : params.substr(1)) +
                            ") is not a valid scenario: " + e.what());
     }
   }

@@ -13,20 +13,25 @@
 #include "apps/sweep_commands.h"
 #include "engine/input_error.h"
 #include "engine/recorder.h"
+#include "engine/stop_request.h"
 
 namespace {
 
-std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM; read between physics steps
-
 extern "C" void request_stop(int) {
-  g_stop_requested.store(true);
+  vtr::stop_request().store(true);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SIGINT, SIGTERM and SIGHUP (a closed terminal) all end the work cleanly: read between physics
+  // steps, and at interruption points while loading and validating (exit 130, nothing written).
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  std::signal(SIGHUP, request_stop);
+  // A reader that goes away (`vtr run ... | head -c1`) must not kill the run: writes to stdout
+  // then fail with EPIPE, and every file of the run is still completed.
+  std::signal(SIGPIPE, SIG_IGN);
   // A seed is a whole number 0 .. 2^64 - 1 as written: CLI11 alone would take "-1" (and any
   // number past 2^64 - 1) as 2^64 - 1.
   const CLI::Validator seed_text(
@@ -139,19 +144,22 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run_app) return vtr::run_command(run, g_stop_requested);
+    if (*run_app) return vtr::run_command(run, vtr::stop_request());
     if (*validate_app) return vtr::validate_command(validate_file, validate_set);
     if (*scenarios_app) return vtr::scenarios_command();
     if (*describe_app) return vtr::describe_command(describe);
-    if (*sweep_app) return vtr::sweep_command(sweep, g_stop_requested);
+    if (*sweep_app) return vtr::sweep_command(sweep, vtr::stop_request());
     if (*dataset_app) {
       std::string line = "vtr";
       for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
-      return vtr::dataset_command(dataset, line, g_stop_requested);
+      return vtr::dataset_command(dataset, line, vtr::stop_request());
     }
     if (*report_app) return vtr::report_command(report);
     if (*collect_app) return vtr::collect_command(collect_dir, collect_from);
     if (*pixels_app) return vtr::pixels_on_target_command(pixels);
+  } catch (const vtr::StopRequested& e) {
+    std::cerr << "vtr: " << e.what() << std::endl;
+    return 130;
   } catch (const vtr::InputError& e) {
     std::cerr << "vtr: error: " << e.what() << std::endl;
     return 2;

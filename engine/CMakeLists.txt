@@ -38,9 +38,11 @@ vtr_library(vtr_engine
   scenario_writer.cc
   shipped_scenarios.cc
   spawn.cc
+  stop_request.cc
   warning_log.cc
   world.cc
   world_render_scene.cc
+  yaml_checks.cc
   yaml_json.cc
   ${embedded})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/did_you_mean.h"
+#include "engine/yaml_checks.h"
 
 namespace vtr {
 namespace {
@@ -263,23 +264,43 @@ void ConfigNode::reject_unknown_keys() const {
 }
 
 std::string read_input_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
+  SourceLocation loc;
+  loc.file = path;
   std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    SourceLocation loc;
-    loc.file = path;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(loc, "", what + " file not found");
+  // /dev/zero, a FIFO or a terminal would be read forever; a directory is not a file.
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(loc, "", "the " + what + " file is not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxInputFileBytes) {
     throw InputError(loc, "",
-                     std::filesystem::exists(path, ec) ? "cannot read the " + what + " file"
-                                                       : what + " file not found");
+                     "the " + what + " file is " + std::to_string(size) + " bytes, over the " +
+                         std::to_string(kMaxInputFileBytes >> 20) + " MiB limit of input files");
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(loc, "", "cannot read the " + what + " file");
+  // Read at most one byte past the limit, in case the file grew after the size was taken.
+  std::string text(static_cast<std::size_t>(ec ? 0 : size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  char extra[4096];
+  while (in.read(extra, sizeof extra) || in.gcount() > 0) {
+    text.append(extra, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes)
+      throw InputError(loc, "",
+                       "the " + what + " file grows past the " +
+                           std::to_string(kMaxInputFileBytes >> 20) + " MiB limit");
+  }
+  if (in.bad()) throw InputError(loc, "", "cannot read the " + what + " file");
+  return text;
 }
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
+  check_utf8(text, file);
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     SourceLocation loc;
     loc.file = file;
@@ -289,6 +310,17 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
     }
     throw InputError(loc, "", "YAML syntax error: " + e.msg);
   }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    SourceLocation loc;
+    loc.file = file;
+    loc.line = documents[1].Mark().line + 1;
+    loc.column = documents[1].Mark().column + 1;
+    throw InputError(loc, "",
+                     "a second YAML document starts here (after '---'); a vtr file holds one");
+  }
+  check_yaml_tree(documents.front(), text, file);
+  return documents.front();
 }
 
 }  // namespace vtr

@@ -89,8 +89,12 @@ class ConfigNode {
   std::shared_ptr<std::vector<std::string>> known_keys_;
 };
 
-/// The whole of a user's input file. Throws InputError naming the file: "WHAT file not found"
-/// or "cannot read the WHAT file" (WHAT: "scenario", "sweep", ...).
+/// Largest input file read, bytes: 64 MiB of YAML is about 700k entities and 8 GB once parsed.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 64ull << 20;
+
+/// The whole of a user's input file. Throws InputError naming the file: "WHAT file not found",
+/// "... not a regular file" (a device or FIFO such as /dev/zero, a directory), over
+/// kMaxInputFileBytes, or "cannot read the WHAT file" (WHAT: "scenario", "sweep", ...).
 std::string read_input_file(const std::string& path, const std::string& what);
 
 /// Parses YAML text; syntax errors become InputError with the parser's line:column.

@@ -164,9 +164,6 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
   EntitySpec entity;
   entity.name = item.require<std::string>("name");
   check_identifier(item, "name", entity.name);
-  if (scenario.find_entity(entity.name) != nullptr) {
-    item.child("name").fail("duplicate entity name '" + entity.name + "'");
-  }
   const bool has_shape = item.has("shape");
   const bool has_model = item.has("model");
   if (has_shape == has_model) item.fail("an entity needs exactly one of 'shape' or 'model'");

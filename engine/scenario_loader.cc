@@ -3,11 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <type_traits>
+#include <unordered_set>
 
 #include "engine/did_you_mean.h"
 #include "engine/entity_loader.h"
 #include "engine/number_format.h"
 #include "engine/overrides.h"
+#include "engine/stop_request.h"
 
 namespace vtr {
 namespace {
@@ -185,8 +187,15 @@ Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocum
     check_identifier(node, "", name);
     s.materials[name] = load_material(node, MaterialSpec{});
   }
+  // Names are checked against a hash set: a scan of the entities loaded so far made loading
+  // quadratic (40k entities took 9 s).
+  std::unordered_set<std::string> entity_names;
   for (const ConfigNode& item : top.child_or_null("entities").items()) {
+    throw_if_stop_requested("loading the scenario");
     load_entity(item, base_dir, extensions, s);
+    if (!entity_names.insert(s.entities.back().name).second) {
+      item.child("name").fail("duplicate entity name '" + s.entities.back().name + "'");
+    }
   }
   load_components(top.child_or_null("sensors"), extensions.sensors, "sensor", s, s.sensors);
   load_components(top.child_or_null("pipelines"), extensions.pipelines, "pipeline", s, s.pipelines);

@@ -105,7 +105,21 @@ std::size_t World::add_body(BodySpec spec) {
   }
   index_.emplace(body.name, bodies_.size());
   bodies_.push_back(std::move(body));
+  rebalance_broadphase_if_large();
   return bodies_.size() - 1;
+}
+
+void World::rebalance_broadphase_if_large() {
+  // btDbvt::insert never rebalances: bodies added in spatial order (a grid, a row) grow a chain,
+  // and loading became quadratic (40k boxes took 10 s). Rebuilding the tree top-down every
+  // kBroadphaseRebuildEvery bodies keeps each insert near log(n). Worlds below the threshold
+  // (every shipped scenario) keep Bullet's own tree, so their results are unchanged.
+  const std::size_t n = bodies_.size();
+  if (n < kBroadphaseRebuildThreshold || n % kBroadphaseRebuildEvery != 0) return;
+  // A small bottom-up threshold: Bullet's default (128) builds each bucket by O(k^3) pair search.
+  constexpr int kBottomUpBelow = 8;
+  broadphase_->m_sets[0].optimizeTopDown(kBottomUpBelow);
+  broadphase_->m_sets[1].optimizeTopDown(kBottomUpBelow);
 }
 
 void World::add_constraint(std::unique_ptr<btTypedConstraint> constraint, bool disable_collisions) {

@@ -14,7 +14,7 @@
 #include "engine/scenario.h"
 #include "engine/warning_log.h"
 
-class btBroadphaseInterface;
+class btDbvtBroadphase;
 class btCollisionConfiguration;
 class btCollisionDispatcher;
 class btCollisionShape;
@@ -127,6 +127,10 @@ class World {
   /// Joint separation above which a step counts a constraint_error warning, metres (the shipped
   /// hose and robot joints stay under 2.2 mm).
   static constexpr double kJointErrorWarning_m = 0.01;
+  /// Body count from which the broadphase tree is rebuilt as bodies are added (no shipped
+  /// scenario comes near it), and the interval of the rebuilds, bodies.
+  static constexpr std::size_t kBroadphaseRebuildThreshold = 4096;
+  static constexpr std::size_t kBroadphaseRebuildEvery = 1024;
   /// Largest joint separation among the constraints after the last step, metres: the distance
   /// between the two bodies' pivots (point-to-point, hinge) or off the slide axis (slider).
   double max_joint_error_m() const { return max_joint_error_m_; }
@@ -162,12 +166,13 @@ class World {
 
   void drive_kinematic_bodies(double t_s);
   void check_joints();
+  void rebalance_broadphase_if_large();
   const std::string& name_of(const btRigidBody& body) const;
 
   PhysicsSpec physics_;
   std::unique_ptr<btCollisionConfiguration> collision_configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;

@@ -11,7 +11,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config lld
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtinygltf-dev libstb-dev libpng-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
   libboost-dev libpcg-cpp-dev libgtest-dev libbenchmark-dev clang-format

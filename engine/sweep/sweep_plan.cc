@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/random_stream.h"
+#include "engine/stop_request.h"
 
 namespace vtr {
 
@@ -80,6 +81,7 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
   for (const auto& point : points) {
     for (const auto& sample : samples) {
       for (const auto& seed : seeds) {
+        throw_if_stop_requested("planning the sweep");
         SweepRun run;
         run.index = plan.runs.size();
         run.params = point;

@@ -88,7 +88,20 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& file_label
     random.reject_unknown_keys();
   }
   spec.seeds = parse_seeds(root.child_or_null("seeds"));
+  spec.max_runs = root.get<std::uint64_t>("max_runs", kDefaultSweepMaxRuns);
+  root.check(spec.max_runs >= 1 && spec.max_runs <= kSweepRunsCeiling, "max_runs",
+             "must be between 1 and " + std::to_string(kSweepRunsCeiling));
   root.reject_unknown_keys();
+  // Refused before anything is expanded: a 10-axis x 10-value grid is 10^10 runs.
+  const std::uint64_t runs = planned_run_count(spec);
+  if (runs > spec.max_runs) {
+    const ConfigNode at = root.has("max_runs") ? root.child("max_runs") : root;
+    at.fail("the sweep would plan " +
+            (runs == UINT64_MAX ? std::string("more than 2^64") : std::to_string(runs)) +
+            " runs, over max_runs = " + std::to_string(spec.max_runs) +
+            "; shrink the grid, random.samples or seeds, or raise max_runs (at most " +
+            std::to_string(kSweepRunsCeiling) + ")");
+  }
   std::set<std::string> paths;
   for (const GridAxis& axis : spec.grid) paths.insert(axis.path);
   for (const RandomAxis& axis : spec.random_axes) {
@@ -97,6 +110,20 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& file_label
                        "this path is also a grid axis; vary it on one axis only");
   }
   return spec;
+}
+
+std::uint64_t planned_run_count(const SweepSpec& spec) {
+  std::uint64_t runs = 1;
+  const auto times = [&runs](std::uint64_t factor) {
+    if (factor != 0 && runs > UINT64_MAX / factor)
+      runs = UINT64_MAX;
+    else
+      runs *= factor;
+  };
+  for (const GridAxis& axis : spec.grid) times(axis.values.size());
+  if (spec.random_samples > 0) times(spec.random_samples);
+  if (!spec.seeds.empty()) times(spec.seeds.size());
+  return runs;
 }
 
 SweepSpec load_sweep_file(const std::string& path) {

@@ -9,6 +9,11 @@
 
 namespace vtr {
 
+/// Runs a sweep may plan unless its file raises `max_runs` (at most kSweepRunsCeiling).
+inline constexpr std::uint64_t kDefaultSweepMaxRuns = 100000;
+/// The largest `max_runs` accepted: a plan's bookkeeping is about 1 KB per run.
+inline constexpr std::uint64_t kSweepRunsCeiling = 10000000;
+
 /// A parsed sweep file. Nothing is expanded yet.
 struct SweepSpec {
   std::string name;                     ///< names the sweep (results, report titles)
@@ -21,7 +26,12 @@ struct SweepSpec {
   std::uint64_t random_seed = 1;        ///< seed of the sampled values (not of the runs)
   std::vector<RandomAxis> random_axes;  ///< sampled together, one value per axis per sample
   std::vector<std::uint64_t> seeds;     ///< run seeds; empty = the scenario's own seed
+  std::uint64_t max_runs = kDefaultSweepMaxRuns;  ///< most runs it may plan (key `max_runs`)
 };
+
+/// Runs the spec plans: grid values multiplied, times random samples, times seeds; saturates at
+/// UINT64_MAX instead of overflowing.
+std::uint64_t planned_run_count(const SweepSpec& spec);
 
 /// True for a usable sweep name: one or more of A-Z, a-z, 0-9, '_' and '-' (it names a
 /// directory, so "..", "." and anything with a separator are refused).

@@ -3,6 +3,7 @@
 #include "engine/config_node.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -191,7 +192,22 @@ TEST(ConfigNode, InputFilesAreReadWholeOrNamedMissing) {
   EXPECT_STREQ(error_of([&] { read_input_file(missing, "sweep"); }).what(),
                (missing + ": sweep file not found").c_str());
   EXPECT_STREQ(error_of([&] { read_input_file(dir.string(), "scenario"); }).what(),
-               (dir.string() + ": cannot read the scenario file").c_str());
+               (dir.string() + ": the scenario file is not a regular file").c_str());
+  // A device that never ends and a FIFO with no writer are refused before any read.
+  EXPECT_STREQ(error_of([&] { read_input_file("/dev/zero", "scenario"); }).what(),
+               "/dev/zero: the scenario file is not a regular file");
+  const std::string fifo = (dir / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_STREQ(error_of([&] { read_input_file(fifo, "sweep"); }).what(),
+               (fifo + ": the sweep file is not a regular file").c_str());
+  // Past the size limit: a sparse file, so nothing is really written.
+  const std::string huge = (dir / "huge.yaml").string();
+  std::ofstream(huge).close();
+  fs::resize_file(huge, kMaxInputFileBytes + 1);
+  EXPECT_STREQ(error_of([&] { read_input_file(huge, "scenario"); }).what(),
+               (huge + ": the scenario file is " + std::to_string(kMaxInputFileBytes + 1) +
+                " bytes, over the 64 MiB limit of input files")
+                   .c_str());
   fs::remove_all(dir);
 }
 

@@ -93,6 +93,35 @@ entities:
   EXPECT_GT(up.z(), 0.99999);
 }
 
+TEST(WorldPhysics, ABroadphaseRebuiltForManyBodiesStillFindsEveryContact) {
+  // Past kBroadphaseRebuildThreshold the tree is rebuilt as bodies are added: balls dropped on
+  // the first, a middle and the last of 6000 static tiles (laid in raster order, the order that
+  // grew a chain) must each come to rest on its tile, 0.05 + 0.1 m above the ground.
+  const int tiles = 6000;
+  ASSERT_GT(static_cast<std::size_t>(tiles), World::kBroadphaseRebuildThreshold);
+  std::string yaml = "name: tiles\nduration_s: 1.0\nentities:\n";
+  for (int i = 0; i < tiles; ++i) {
+    yaml += "  - {name: t" + std::to_string(i) +
+            ", shape: {box: {size_m: [0.8, 0.8, 0.1]}}, pose: {xyz_m: [" + std::to_string(i % 100) +
+            ", " + std::to_string(i / 100) + ", 0.05]}}\n";
+  }
+  const std::vector<int> targets = {0, 3050, tiles - 1};
+  for (int i : targets) {
+    yaml += "  - {name: ball" + std::to_string(i) +
+            ", shape: {sphere: {radius_m: 0.1}}, mass_kg: 1, pose: {xyz_m: [" +
+            std::to_string(i % 100) + ", " + std::to_string(i / 100) + ", 0.5]}}\n";
+  }
+  const Scenario s = test::load_text(yaml);
+  World world(s.physics);
+  spawn_entities(s, test::extensions(), world);
+  for (std::int64_t n = 0; n < s.step_count(); ++n) world.step();
+  for (int i : targets) {
+    const BodyState ball = world.state(*world.find_body("ball" + std::to_string(i)));
+    EXPECT_NEAR(ball.p_WB_m.z(), 0.2, 0.002) << "ball on tile " << i;
+    EXPECT_NEAR(ball.p_WB_m.x(), i % 100, 1e-3) << "ball on tile " << i;
+  }
+}
+
 TEST(WorldPhysics, TiltedPlaneNormalIsPoseZ) {
   // A plane rolled 90 degrees about x is the wall y = 0 with normal -y... a ball thrown at it
   // bounces back: with pose +z mapped to world -y the ball must stay at y >= -radius.

@@ -1,0 +1,144 @@
+#include "engine/yaml_checks.h"
+
+#include <unordered_set>
+#include <vector>
+
+#include "engine/input_error.h"
+
+namespace vtr {
+namespace {
+
+[[noreturn]] void fail_at(const std::string& file, int line, int column,
+                          const std::string& message) {
+  SourceLocation loc;
+  loc.file = file;
+  loc.line = line;
+  loc.column = column;
+  throw InputError(loc, "", message);
+}
+
+// Length of the UTF-8 sequence starting at text[i], or 0 if it is not a valid one.
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned int code = 0;
+  if (b0 >= 0xC2 && b0 <= 0xDF)
+    n = 2, code = b0 & 0x1Fu;
+  else if (b0 >= 0xE0 && b0 <= 0xEF)
+    n = 3, code = b0 & 0x0Fu;
+  else if (b0 >= 0xF0 && b0 <= 0xF4)
+    n = 4, code = b0 & 0x07u;
+  else
+    return 0;  // a continuation byte, or a lead byte of an overlong or too-large form
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) & 0xC0u) != 0x80u) return 0;
+    code = (code << 6) | (byte(i + k) & 0x3Fu);
+  }
+  if ((n == 3 && code < 0x800) || (n == 4 && (code < 0x10000 || code > 0x10FFFF))) return 0;
+  if (code >= 0xD800 && code <= 0xDFFF) return 0;  // UTF-16 surrogates
+  return n;
+}
+
+// Byte offset of a 0-based line and column (yaml-cpp counts columns in bytes), or npos.
+std::size_t offset_of(const std::vector<std::size_t>& line_starts, int line0, int column0) {
+  if (line0 < 0 || column0 < 0 || static_cast<std::size_t>(line0) >= line_starts.size())
+    return std::string::npos;
+  return line_starts[static_cast<std::size_t>(line0)] + static_cast<std::size_t>(column0);
+}
+
+// True if the quoted scalar opening at text[open] (a ' or ") is closed before the end.
+bool quoted_scalar_is_closed(const std::string& text, std::size_t open) {
+  const char quote = text[open];
+  for (std::size_t i = open + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escaped character, whatever it is
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+      } else {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void check_utf8(const std::string& text, const std::string& file) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_length(text, i);
+    if (n == 0) {
+      fail_at(file, line, column,
+              "the file is not UTF-8 text (byte 0x" +
+                  std::string(1, "0123456789abcdef"[static_cast<unsigned char>(text[i]) >> 4]) +
+                  std::string(1, "0123456789abcdef"[static_cast<unsigned char>(text[i]) & 15]) +
+                  " at offset " + std::to_string(i) + ")");
+    }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      column += static_cast<int>(n);  // columns count bytes, as yaml-cpp's do
+    }
+    i += n;
+  }
+}
+
+void check_yaml_tree(const YAML::Node& root, const std::string& text, const std::string& file,
+                     std::size_t max_nodes) {
+  std::vector<std::size_t> line_starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') line_starts.push_back(i + 1);
+
+  std::size_t visited = 0;
+  std::unordered_set<std::size_t> quotes_checked;  // an alias brings the same scalar again
+  std::vector<YAML::Node> stack{root};
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    if (!node.IsDefined()) continue;
+    const YAML::Mark mark = node.Mark();
+    if (++visited > max_nodes) {
+      fail_at(file, mark.line + 1, mark.column + 1,
+              "the document expands to more than " + std::to_string(max_nodes) +
+                  " nodes (aliases of aliases?)");
+    }
+    // "?" is a plain scalar or a block collection, "!" a quoted scalar; anything else was
+    // written as a tag (!foo, !!str), which vtr does not read.
+    const std::string& tag = node.Tag();
+    if (!tag.empty() && tag != "?" && tag != "!") {
+      fail_at(file, mark.line + 1, mark.column + 1,
+              "YAML tag '" + tag + "' is not supported: vtr reads plain YAML without tags");
+    }
+    if (node.IsScalar() && tag == "!") {
+      const std::size_t open = offset_of(line_starts, mark.line, mark.column);
+      if (open < text.size() && (text[open] == '"' || text[open] == '\'') &&
+          quotes_checked.insert(open).second && !quoted_scalar_is_closed(text, open)) {
+        fail_at(file, mark.line + 1, mark.column + 1,
+                std::string("unterminated quoted string: the closing ") +
+                    (text[open] == '"' ? "\"" : "'") + " is missing");
+      }
+    }
+    // Children go on the stack last first, so the first fault in file order is the one reported.
+    // (Never assign a YAML::Node, as std::reverse would: assignment rebinds the node it refers
+    // to and rewrites the document.)
+    std::vector<YAML::Node> children;
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) children.push_back(item);
+    } else if (node.IsMap()) {
+      for (const auto& entry : node) {
+        children.push_back(entry.first);
+        children.push_back(entry.second);
+      }
+    }
+    for (auto child = children.rbegin(); child != children.rend(); ++child) stack.push_back(*child);
+  }
+}
+
+}  // namespace vtr
