@@ -15,6 +15,7 @@
 #include "engine/dataset/dataset_card.h"
 #include "engine/input_error.h"
 #include "engine/runner.h"
+#include "engine/stop_request.h"
 #include "engine/sweep/progress_meter.h"
 #include "engine/yaml_json.h"
 #include "pipelines/dataset_capture.h"
@@ -39,6 +40,51 @@ std::string episode_dir(const std::string& root, std::uint64_t episode) {
   char name[32];
   std::snprintf(name, sizeof name, "episodes/%04llu", static_cast<unsigned long long>(episode));
   return root + "/" + name;
+}
+
+// The overrides of one episode: no recording of its own (the samples hold the frames; a --set
+// may still ask), the user's --set, the episode's seed and its draws (returned in *drawn).
+ScenarioOverrides episode_overrides(const DatasetCommand& c, const std::string& sensor,
+                                    const std::vector<RandomAxis>& axes, std::uint64_t base_seed,
+                                    std::uint64_t episode,
+                                    std::vector<std::pair<std::string, std::string>>* drawn) {
+  ScenarioOverrides overrides;
+  overrides.set = {"sensors." + sensor + ".record=false", "record.overlay=false"};
+  overrides.set.insert(overrides.set.end(), c.set.begin(), c.set.end());
+  overrides.seed = base_seed + episode;
+  drawn->clear();
+  for (const RandomAxis& axis : axes) {
+    drawn->emplace_back(axis.path, sample_axis(axis, base_seed, episode, "dataset/random"));
+    overrides.set.push_back(axis.path + "=" + drawn->back().second);
+  }
+  return overrides;
+}
+
+// Draws every planned episode's values and loads its scenario before anything is written, as
+// `vtr sweep` does: a bad axis path or a draw outside a key's bounds is reported at the axis's
+// line of the randomisation file.
+void validate_episode_draws(const DatasetCommand& c, const std::string& sensor,
+                            const std::vector<RandomAxis>& axes, std::uint64_t base_seed,
+                            std::uint64_t episodes, const Extensions& extensions) {
+  std::vector<std::pair<std::string, std::string>> drawn;
+  for (std::uint64_t episode = 0; episode < episodes; ++episode) {
+    throw_if_stop_requested("validating the episodes' draws");
+    const ScenarioOverrides overrides =
+        episode_overrides(c, sensor, axes, base_seed, episode, &drawn);
+    try {
+      load_named_scenario(c.scenario, overrides, extensions);
+    } catch (const InputError& e) {
+      for (const RandomAxis& axis : axes) {
+        if (e.location().origin.find(axis.path + "=") == std::string::npos) continue;
+        std::string values;
+        for (const auto& [path, value] : drawn) values += " " + path + "=" + value;
+        throw InputError(axis.location, "axes." + axis.path,
+                         "episode " + std::to_string(episode) + " draws" + values +
+                             ", which is not a valid scenario: " + e.what());
+      }
+      throw;
+    }
+  }
 }
 
 }  // namespace
@@ -86,6 +132,10 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
     }
   }();
   const std::uint64_t per_episode = c.per_episode ? *c.per_episode : (axes.empty() ? 0 : 1);
+  if (!axes.empty()) {
+    const std::uint64_t episodes = (c.frames + per_episode - 1) / per_episode;
+    validate_episode_draws(c, sensor, axes, base.seed, episodes, extensions);
+  }
 
   fs::create_directories(c.out_dir);
   DatasetInfo info;
@@ -105,16 +155,9 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   bool interrupted = false, failed = false;
   nlohmann::json objects = nlohmann::json::object();
   while (written < c.frames) {
-    ScenarioOverrides overrides;
-    // The samples hold the frames: episodes record none of their own (a --set may still ask).
-    overrides.set = {"sensors." + sensor + ".record=false", "record.overlay=false"};
-    overrides.set.insert(overrides.set.end(), c.set.begin(), c.set.end());
-    overrides.seed = base.seed + episode;
     std::vector<std::pair<std::string, std::string>> drawn;
-    for (const RandomAxis& axis : axes) {
-      drawn.emplace_back(axis.path, sample_axis(axis, base.seed, episode, "dataset/random"));
-      overrides.set.push_back(axis.path + "=" + drawn.back().second);
-    }
+    const ScenarioOverrides overrides =
+        episode_overrides(c, sensor, axes, base.seed, episode, &drawn);
     const Scenario scenario = load_named_scenario(c.scenario, overrides, extensions);
     DatasetCaptureConfig capture;
     capture.sensor = sensor;

@@ -9,6 +9,10 @@
 
 namespace vtr {
 
+/// Most samples one `vtr dataset` writes (--frames), and the largest --every and
+/// --frames-per-episode: every episode's draws are validated before the first is run.
+inline constexpr std::uint64_t kMaxDatasetFrames = 10'000'000;
+
 /// Options of `vtr dataset`.
 struct DatasetCommand {
   std::string scenario;                      ///< scenario file or shipped name

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "apps/report_command.h"
 #include "apps/sweep_commands.h"
 #include "engine/input_error.h"
+#include "engine/number_format.h"
 #include "engine/recorder.h"
 #include "engine/stop_request.h"
 
@@ -43,6 +45,35 @@ int main(int argc, char** argv) {
         return errno == ERANGE ? why : std::string();
       },
       "SEED");
+  // A count is a whole number in [low, high] as written: CLI11 alone wraps "-1" to 2^64 - 1
+  // (`dataset --frames -1` then wrote without end).
+  const auto whole_number = [](std::uint64_t low, std::uint64_t high) {
+    return CLI::Validator(
+        [low, high](std::string& text) -> std::string {
+          const std::string why =
+              "expected a whole number from " + std::to_string(low) + " to " + std::to_string(high);
+          if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
+          errno = 0;
+          const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+          return errno == ERANGE || value < low || value > high ? why : std::string();
+        },
+        "N");
+  };
+  // A finite number in [low, high]: CLI::Range lets NaN through (every comparison is false).
+  const auto finite_range = [](double low, double high) {
+    return CLI::Validator(
+        [low, high](std::string& text) -> std::string {
+          const std::string why = "expected a number from " + vtr::format_number(low) + " to " +
+                                  vtr::format_number(high);
+          char* end = nullptr;
+          const double value = std::strtod(text.c_str(), &end);
+          if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) ||
+              value < low || value > high)
+            return why;
+          return std::string();
+        },
+        "X");
+  };
   CLI::App app{"vtr - physics-based virtual test range for autonomous aerial refueling"};
   app.set_version_flag("--version", std::string("vtr ") + vtr::vtr_version());
   app.require_subcommand(1);
@@ -83,7 +114,7 @@ int main(int argc, char** argv) {
   pixels_app->add_option("--out", pixels.out_dir, "Output directory")->capture_default_str();
   pixels_app->add_option("--fov", pixels.fovs_deg, "Lens field of view, degrees (repeatable)")
       ->capture_default_str()
-      ->check(CLI::Range(0.5, 170.0));
+      ->check(finite_range(0.5, 170.0));
 
   vtr::SweepCommand sweep;
   CLI::App* sweep_app =
@@ -92,7 +123,7 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--out", sweep.out_dir, "Sweep directory (default: sweeps/NAME)");
   sweep_app->add_option("--jobs,-j", sweep.jobs, "Runs in parallel (processes)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(whole_number(1, 256));
   sweep_app->add_option("--shard", sweep.shard, "Run only shard I of N, e.g. --shard 2/8");
 
   std::string collect_dir;
@@ -119,22 +150,28 @@ int main(int argc, char** argv) {
   dataset_app->add_option("scenario", dataset.scenario, "Scenario YAML file or shipped name")
       ->required();
   dataset_app->add_option("--out", dataset.out_dir, "Dataset directory (new or empty)")->required();
-  dataset_app->add_option("--frames", dataset.frames, "Samples to write")->capture_default_str();
+  dataset_app->add_option("--frames", dataset.frames, "Samples to write")
+      ->capture_default_str()
+      ->check(whole_number(1, vtr::kMaxDatasetFrames));
   dataset_app->add_option("--every", dataset.every, "Keep every K-th sensor frame")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(1, vtr::kMaxDatasetFrames));
   dataset_app->add_option("--seed", dataset.seed, "Root seed (episode e runs with seed + e)")
       ->check(seed_text);
   dataset_app->add_option("--set", dataset.set, "Override a value (repeatable)");
   dataset_app->add_option("--randomize", dataset.randomize_file,
                           "YAML file with `axes:` (sweep syntax) drawn anew for every episode");
-  dataset_app->add_option("--frames-per-episode", dataset.per_episode,
-                          "Samples per episode (default: 1 with --randomize, else the whole run)");
+  dataset_app
+      ->add_option("--frames-per-episode", dataset.per_episode,
+                   "Samples per episode (default: 1 with --randomize, else the whole run)")
+      ->check(whole_number(1, vtr::kMaxDatasetFrames));
   dataset_app->add_option("--sensor", dataset.sensor, "Flash-LiDAR sensor (default: the first)");
   dataset_app->add_option("--format", dataset.format, "Writer format")->capture_default_str();
   dataset_app->add_option("--split", dataset.split, "Train,val,test fractions")
       ->delimiter(',')
       ->expected(3)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_range(0.0, 1.0));
 
   try {
     app.parse(argc, argv);

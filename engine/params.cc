@@ -169,6 +169,18 @@ void ParseVisitor::entity(const char* key, std::string& value,
     node().child(key).fail("entity '" + entity_name +
                            "' must be a model: " + joined(models, " or "));
   }
+  // A model is several bodies named ENTITY/PART: riding on "the model" names none of them (the
+  // run used to fail at its first step).
+  if (allow_part && !entity->model.empty() && value.find('/') == std::string::npos) {
+    node().child(key).fail("entity '" + entity_name + "' is a model (" + entity->model +
+                           "), made of several bodies: name the one to ride on as " + entity_name +
+                           "/PART");
+  }
+  if (allow_part && value.find('/') != std::string::npos && entity->model.empty()) {
+    node().child(key).fail("entity '" + entity_name +
+                           "' is a single shape and has no parts; write just '" + entity_name +
+                           "'");
+  }
 }
 
 void ParseVisitor::material(const char* key, std::string& value, const char*) {

@@ -12,6 +12,7 @@
 
 #include "engine/atomic_file.h"
 #include "engine/csv_table.h"
+#include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/plot/line_plot.h"
 #include "engine/report/html_report.h"
@@ -204,6 +205,21 @@ void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
   report.image_strip(chosen, captions);
 }
 
+// summary.json as vtr writes it: an object whose keys read here have their types. Anything else
+// (an edited or foreign file) is bad input, not a crash in the JSON library.
+void check_summary_shape(const nlohmann::json& summary, const std::string& file) {
+  SourceLocation loc;
+  loc.file = file;
+  if (!summary.is_object()) throw InputError(loc, "", "expected a JSON object, as vtr writes");
+  const auto expect = [&](const char* key, bool ok, const char* what) {
+    if (summary.contains(key) && !ok) throw InputError(loc, key, std::string("expected ") + what);
+  };
+  expect("scenario", summary.value("scenario", nlohmann::json()).is_string(), "a string");
+  expect("description", summary.value("description", nlohmann::json()).is_string(), "a string");
+  expect("seed", summary.value("seed", nlohmann::json()).is_number_unsigned(), "a whole number");
+  expect("metrics", summary.value("metrics", nlohmann::json()).is_object(), "a JSON object");
+}
+
 }  // namespace
 
 std::string write_run_report(const std::string& run_dir, const RunReportOptions& options) {
@@ -213,10 +229,11 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
   const nlohmann::json summary = nlohmann::json::parse(text.str(), nullptr, false);
   if (!in || summary.is_discarded())
     throw std::runtime_error(run_dir + ": not a finished run directory (no summary.json)");
+  check_summary_shape(summary, run_dir + "/summary.json");
   const std::string fig_dir = run_dir + "/report";
   fs::create_directories(fig_dir);
   HtmlReport report("vtr run report: " + summary.value("scenario", std::string("?")) + ", seed " +
-                    std::to_string(summary.value("seed", 0)));
+                    std::to_string(summary.value("seed", std::uint64_t{0})));
   report.paragraph(summary.value("description", std::string()));
   CsvTable facts;
   facts.header = {"quantity", "value"};
@@ -224,7 +241,8 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
     if (summary.contains(key))
       facts.rows.push_back(
           {key, summary[key].is_string() ? summary[key].get<std::string>() : summary[key].dump()});
-  for (auto it = summary["metrics"].begin(); it != summary["metrics"].end(); ++it)
+  const nlohmann::json metrics = summary.value("metrics", nlohmann::json::object());
+  for (auto it = metrics.begin(); it != metrics.end(); ++it)
     facts.rows.push_back({"metrics." + it.key(), it.value().is_string()
                                                      ? it.value().get<std::string>()
                                                      : it.value().dump()});

@@ -9,6 +9,8 @@
 
 #include "engine/atomic_file.h"
 #include "engine/csv_table.h"
+#include "engine/did_you_mean.h"
+#include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/plot/heat_map.h"
 #include "engine/plot/line_plot.h"
@@ -80,6 +82,27 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
     throw std::runtime_error(sweep_dir + ": no results.csv (run `vtr collect " + sweep_dir + "`)");
   const CsvTable results = read_csv_file(sweep_dir + "/results.csv");
   if (results.rows.empty()) throw std::runtime_error(sweep_dir + ": results.csv has no runs");
+  const auto require_column = [&](const std::string& column, const std::string& option) {
+    if (results.has(column)) return;
+    SourceLocation loc;
+    loc.file = "<command line>";
+    std::string known;
+    for (const std::string& c : results.header) known += (known.empty() ? "" : ", ") + c;
+    throw InputError(loc, option,
+                     "results.csv has no column '" + column + "'" +
+                         did_you_mean(column, results.header) + "; its columns: " + known);
+  };
+  if (options.success_column_given) require_column(options.success_column, "--success");
+  if (options.error_metric_given) require_column(options.error_metric, "--metric");
+  for (const std::string& axis : {options.x_axis, options.y_axis}) {
+    if (!axis.empty() && std::find(plan.axes.begin(), plan.axes.end(), axis) == plan.axes.end()) {
+      SourceLocation loc;
+      loc.file = "<command line>";
+      throw InputError(
+          loc, "--axes",
+          "no sweep axis '" + axis + "' in " + sweep_dir + did_you_mean(axis, plan.axes));
+    }
+  }
   const std::string fig_dir = sweep_dir + "/report";
   fs::create_directories(fig_dir);
 
@@ -99,10 +122,6 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
                    " runs complete; base scenario " + plan.spec.scenario + "; success (" +
                    success_text + ") in " + std::to_string(successes) + " runs (" +
                    percent(static_cast<double>(successes) / results.rows.size()) + ").");
-  for (const std::string& axis : {options.x_axis, options.y_axis}) {
-    if (!axis.empty() && std::find(plan.axes.begin(), plan.axes.end(), axis) == plan.axes.end())
-      throw std::runtime_error("no sweep axis '" + axis + "' in " + sweep_dir);
-  }
   const std::string x_axis = !options.x_axis.empty() ? options.x_axis
                              : plan.axes.empty()     ? ""
                                                      : plan.axes[0];

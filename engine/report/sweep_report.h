@@ -13,6 +13,10 @@ struct SweepReportOptions {
   std::string success_column = "outcome";  ///< results column that says whether a run succeeded
   std::string success_value = "captured";  ///< ... and the value that means success
   std::string error_metric = "center_error_px_mean";  ///< metric drawn against each parameter
+  /// True when the user named success_column / error_metric: then a missing column is an error
+  /// (with did-you-mean), not a fallback to `status` or to no error plots.
+  bool success_column_given = false;
+  bool error_metric_given = false;
 };
 
 /// Writes the sweep report from DIR/manifest.json and DIR/results.csv. Runs without the success
