@@ -1,6 +1,7 @@
 // `vtr`: the command-line front end of the virtual test range.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -12,6 +13,7 @@
 #include "apps/describe_command.h"
 #include "apps/report_command.h"
 #include "apps/sweep_commands.h"
+#include "engine/did_you_mean.h"
 #include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/recorder.h"
@@ -173,6 +175,17 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(finite_range(0.0, 1.0));
 
+  // `vtr frobnicate`: name the unknown command (CLI11 says only "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+      std::cerr << "vtr: error: unknown command '" << argv[1] << "'"
+                << vtr::did_you_mean(argv[1], commands) << "; see `vtr --help`" << std::endl;
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

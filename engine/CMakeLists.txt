@@ -22,6 +22,7 @@ vtr_library(vtr_engine
   did_you_mean.cc
   dryden_turbulence.cc
   entity_loader.cc
+  gltf_uris.cc
   input_error.cc
   mesh_loader.cc
   mesh_primitives.cc

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,11 +32,19 @@ struct TriangleMesh {
   }
 };
 
+/// Most vertices (and most triangles) a loaded mesh may hold: 20M, about 240 MB of positions.
+inline constexpr std::size_t kMaxMeshVertices = 20'000'000;
+/// Most glTF node visits while a scene is flattened: a node used by many parents is visited
+/// once per use, so a small file whose nodes form a DAG can expand exponentially.
+inline constexpr std::size_t kMaxGltfNodeVisits = 1'000'000;
+
 /// Loads a mesh file: .gltf/.glb through tinygltf, anything else (OBJ, STL, PLY, DAE, ...) through
 /// assimp. glTF's +Y-up, +Z-front axes are turned into vtr's x-forward, z-up body axes
 /// (x = glTF z, y = glTF x, z = glTF y); other formats are taken as already z-up.
 /// `scale` multiplies each axis after that. Throws InputError (file, no line) when the file is
-/// missing, unreadable, malformed or holds no triangles; key_path names the YAML key that asked.
+/// missing, unreadable, malformed, holds no triangles, a vertex that is not finite (NaN, inf),
+/// more than kMaxMeshVertices, or (glTF) a URI outside its folder or more than
+/// kMaxGltfNodeVisits node visits; key_path names the YAML key that asked.
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const std::string& key_path);
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/gltf_uris.h"
 #include "engine/input_error.h"
 #include "engine/mesh.h"
 
@@ -166,10 +167,15 @@ Eigen::Matrix4d gltf_to_vtr_axes() {
 }
 
 void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen::Matrix4d& parent,
-                      int depth, TriangleMesh& out, const std::string& path,
+                      int depth, std::size_t& visits, TriangleMesh& out, const std::string& path,
                       const std::string& key_path) {
   if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()) || depth > 64) {
     mesh_error(path, key_path, "glTF node hierarchy is invalid");
+  }
+  if (++visits > kMaxGltfNodeVisits) {
+    mesh_error(path, key_path,
+               "glTF scene expands to more than " + std::to_string(kMaxGltfNodeVisits) +
+                   " node instances (nodes shared by many parents?)");
   }
   const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(node_index)];
   const Eigen::Matrix4d world = parent * gltf_node_transform(node);
@@ -192,6 +198,9 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
       }
       AccessorReader positions(model, position->second, path, key_path);
       if (positions.components() != 3) mesh_error(path, key_path, "glTF POSITION must be VEC3");
+      if (positions.count() > kMaxMeshVertices - out.positions_m.size())
+        mesh_error(path, key_path,
+                   "mesh holds more than " + std::to_string(kMaxMeshVertices) + " vertices");
       const auto base = static_cast<std::uint32_t>(out.positions_m.size());
       for (std::size_t i = 0; i < positions.count(); ++i) {
         const Eigen::Vector4d p(positions.component(i, 0), positions.component(i, 1),
@@ -201,6 +210,9 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
       std::vector<std::uint32_t> indices;
       if (primitive.indices >= 0) {
         AccessorReader index_reader(model, primitive.indices, path, key_path);
+        if (index_reader.count() / 3 > kMaxMeshVertices - out.triangles.size())
+          mesh_error(path, key_path,
+                     "mesh holds more than " + std::to_string(kMaxMeshVertices) + " triangles");
         for (std::size_t i = 0; i < index_reader.count(); ++i) {
           indices.push_back(static_cast<std::uint32_t>(index_reader.component(i, 0)));
         }
@@ -220,17 +232,37 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
     }
   }
   for (int child : node.children)
-    append_gltf_node(model, child, world, depth + 1, out, path, key_path);
+    append_gltf_node(model, child, world, depth + 1, visits, out, path, key_path);
 }
 
 TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
+  check_gltf_uris(path, key_path);
   tinygltf::TinyGLTF loader;
+  // tinygltf's own ExpandFilePath runs wordexp() on every URI; vtr's paths are taken as written,
+  // and nothing is ever written.
+  tinygltf::FsCallbacks files{};
+  files.FileExists = &tinygltf::FileExists;
+  files.ExpandFilePath = [](const std::string& file, void*) { return file; };
+  files.ReadWholeFile = &tinygltf::ReadWholeFile;
+  files.WriteWholeFile = [](std::string* error, const std::string&,
+                            const std::vector<unsigned char>&, void*) {
+    if (error != nullptr) *error = "vtr never writes glTF files";
+    return false;
+  };
+  loader.SetFsCallbacks(files);
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = lower_extension(path) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
                          : loader.LoadASCIIFromFile(&model, &error, &warning, path);
-  if (!ok) mesh_error(path, key_path, "cannot read glTF: " + (error.empty() ? warning : error));
+  if (!ok) {
+    std::string why = error.empty() ? warning : error;
+    // tinygltf passes on nlohmann's exception text: keep its message, not its "[json.exception.
+    // parse_error.101] " tag.
+    if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
+      why = "the JSON is malformed: " + why.substr(why.find("] ") + 2);
+    mesh_error(path, key_path, "cannot read glTF: " + why);
+  }
   TriangleMesh mesh;
   append_lines(warning, "glTF: ", mesh.load_warnings);
   const Eigen::Matrix4d root = gltf_to_vtr_axes();
@@ -243,7 +275,8 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
   } else {
     for (int i = 0; i < static_cast<int>(model.nodes.size()); ++i) roots.push_back(i);
   }
-  for (int node : roots) append_gltf_node(model, node, root, 0, mesh, path, key_path);
+  std::size_t visits = 0;
+  for (int node : roots) append_gltf_node(model, node, root, 0, visits, mesh, path, key_path);
   return mesh;
 }
 
@@ -286,6 +319,11 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
     if (!(part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    if (part->mNumVertices > kMaxMeshVertices - mesh.positions_m.size() ||
+        part->mNumFaces > kMaxMeshVertices - mesh.triangles.size())
+      mesh_error(
+          path, key_path,
+          "mesh holds more than " + std::to_string(kMaxMeshVertices) + " vertices or triangles");
     const auto base = static_cast<std::uint32_t>(mesh.positions_m.size());
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
@@ -322,6 +360,14 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
   TriangleMesh mesh = (ext == ".gltf" || ext == ".glb") ? load_gltf(path, key_path)
                                                         : load_with_assimp(path, key_path);
   if (mesh.triangles.empty()) mesh_error(path, key_path, "mesh holds no triangles");
+  for (std::size_t v = 0; v < mesh.positions_m.size(); ++v) {
+    const Eigen::Vector3f& p = mesh.positions_m[v];
+    if (!p.allFinite()) {
+      mesh_error(path, key_path,
+                 "vertex " + std::to_string(v) + " is not finite (" + std::to_string(p.x()) + ", " +
+                     std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
+    }
+  }
   const Eigen::Vector3f s = scale.cast<float>();
   for (auto& p : mesh.positions_m) p = p.cwiseProduct(s);
   return mesh;

@@ -42,6 +42,9 @@ vtr_test(determinism_test integration/determinism_test.cc LIBS vtr_test_support 
 vtr_test(cli_test integration/cli_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(ground_test_test integration/ground_test_test.cc LIBS vtr_test_support LABELS integration)
 add_dependencies(cli_test vtr)
+vtr_test(bad_input_catalogue_test integration/bad_input_catalogue_test.cc LIBS vtr_test_support
+         LABELS integration)
+add_dependencies(bad_input_catalogue_test vtr)
 add_dependencies(determinism_test vtr)
 
 # DESIGN.md dependency rule, checked on the sources too (the CMake link check runs at configure).
