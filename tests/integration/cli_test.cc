@@ -1,8 +1,13 @@
 // The `vtr` command line as a user meets it: exit codes, messages, files on disk.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -195,6 +200,100 @@ TEST(Cli, SigintEndsTheRunAsInterruptedWithCompleteFiles) {
     ++rows;
   }
   EXPECT_GT(rows, 0);
+}
+
+// Starts `vtr ARGS...` with stdout and stderr to /dev/null; returns its pid.
+pid_t spawn_vtr(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text = {kVtr};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kVtr.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+// True once `pid` has a handler installed for `signal` (bit signal-1 of /proc/PID/status
+// SigCgt): from then on the signal is vtr's to honour, whatever the machine's speed.
+bool wait_for_handler(pid_t pid, int signal) {
+  for (int i = 0; i < 20000; ++i) {  // at most 20 s
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("SigCgt:", 0) != 0) continue;
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      if (mask & (1ull << (signal - 1))) return true;
+    }
+    ::usleep(1000);
+  }
+  return false;
+}
+
+int wait_exit_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(Cli, SigtermWhileLoadingExitsWith130AndWritesNothing) {
+  // 10000 entities take a second to load (release) and far longer under the sanitizers, and
+  // SIGTERM is sent as soon as the handler is in: it arrives while the file is being loaded.
+  const std::string dir = test::make_temp_dir("cli-term-load");
+  {
+    std::ofstream yaml(dir + "/big.yaml");
+    yaml << "name: big\nduration_s: 0.01\nworld: {bounds_m: {min: [-1000, -1000, -5], max: "
+            "[1000, 1000, 50]}}\nentities:\n";
+    for (int i = 0; i < 10000; ++i)
+      yaml << "  - {name: b" << i << ", shape: {box: {size_m: [0.5, 0.5, 0.5]}}, pose: {xyz_m: ["
+           << i % 100 << ", " << i / 100 << ", 1]}}\n";
+  }
+  for (const char* command : {"run", "validate"}) {
+    std::vector<std::string> args = {command, dir + "/big.yaml"};
+    if (std::string(command) == "run") args.insert(args.end(), {"--out", dir + "/run"});
+    const pid_t pid = spawn_vtr(args);
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for_handler(pid, SIGTERM));
+    ::kill(pid, SIGTERM);
+    EXPECT_EQ(wait_exit_code(pid), 130) << command;
+    EXPECT_FALSE(fs::exists(dir + "/run")) << command;
+  }
+}
+
+TEST(Cli, SighupEndsARunLikeSigterm) {
+  const std::string dir = test::make_temp_dir("cli-hup");
+  const pid_t pid =
+      spawn_vtr({"run", "conference_room", "--set", "duration_s=100000", "--out", dir + "/run"});
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_handler(pid, SIGHUP));
+  // Let it reach the physics loop: the run directory's events file appears when it starts.
+  for (int i = 0; i < 20000 && !fs::exists(dir + "/run/events.jsonl.partial"); ++i) ::usleep(1000);
+  ::kill(pid, SIGHUP);
+  EXPECT_EQ(wait_exit_code(pid), 130);
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(summary["outcome"], "interrupted");
+  EXPECT_TRUE(fs::exists(dir + "/run/truth.csv"));
+}
+
+TEST(Cli, AReaderThatGoesAwayDoesNotKillTheRun) {
+  // `true` exits at once, so vtr's one line on stdout meets a closed pipe (SIGPIPE, or EPIPE
+  // when it is ignored): the run still ends normally with every file complete.
+  const std::string dir = test::make_temp_dir("cli-pipe");
+  std::string out;
+  ASSERT_EQ(test::run_shell("bash -c '" + kVtr + " run falling_bodies --set duration_s=0.1 --out " +
+                                dir + "/run 2>/dev/null | true; echo ${PIPESTATUS[0]}'",
+                            &out),
+            0);
+  EXPECT_EQ(out, "0\n");
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(summary["outcome"], "ok");
+  EXPECT_TRUE(fs::exists(dir + "/run/truth.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/run/truth.csv.partial"));
 }
 
 TEST(Cli, RuntimeFailureExitsOneAndKeepsTheRecord) {
