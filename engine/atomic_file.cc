@@ -1,20 +1,42 @@
 #include "engine/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
 
 namespace vtr {
 namespace {
 
-// "cannot write PATH: REASON" from the errno of the failed call (or a generic reason).
-std::runtime_error write_error(const std::string& path, int error) {
-  return std::runtime_error("cannot write " + path + ": " +
-                            (error != 0 ? std::strerror(error) : "write failed"));
+std::atomic<std::uint64_t> g_write_count{0};
+std::atomic<std::uint64_t> g_fail_first{0};
+std::atomic<std::uint64_t> g_fail_count{0};
+
+// Writes all of data (retrying short writes and EINTR); false with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const std::uint64_t number = ++g_write_count;
+    const std::uint64_t first = g_fail_first.load();
+    if (first != 0 && number >= first && number - first < g_fail_count.load()) {
+      errno = ENOSPC;
+      return false;
+    }
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+int open_for_writing(const std::string& path) {
+  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
 }
 
 // A temp name no other writer of the same path uses at the same time (process id, counter).
@@ -25,52 +47,95 @@ std::string unique_temp_path(const std::string& path) {
 
 }  // namespace
 
+WriteError::WriteError(const std::string& path, int error)
+    : std::runtime_error("cannot write " + path + ": " +
+                         (error != 0 ? std::strerror(error) : "write failed")),
+      error_(error) {}
+
 void write_file_atomic(const std::string& path, const std::string& contents) {
   const std::string temp = unique_temp_path(path);
-  std::error_code ec;
-  {
-    errno = 0;
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw write_error(path, errno);
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();  // a full disk shows here at the latest
-    const int error = errno;
-    out.close();
-    if (out.fail()) {
-      std::filesystem::remove(temp, ec);
-      throw write_error(path, error != 0 ? error : errno);
-    }
+  const int fd = open_for_writing(temp);
+  if (fd < 0) throw WriteError(path, errno);
+  const bool written = write_all(fd, contents.data(), contents.size());
+  int error = written ? 0 : errno;
+  if (::close(fd) != 0 && error == 0) error = errno;  // some file systems report only here
+  std::error_code ignored;
+  if (!written || error != 0) {
+    std::filesystem::remove(temp, ignored);
+    throw WriteError(path, error);
   }
+  std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) {
-    std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw std::runtime_error("cannot rename " + temp + " to " + path + ": " + ec.message());
+    throw WriteError(path, ec.value());
   }
+}
+
+OutputFileBuffer::OutputFileBuffer(int fd) : fd_(fd), buffer_(64 * 1024) {
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+}
+
+bool OutputFileBuffer::drain() {
+  const std::size_t pending = static_cast<std::size_t>(pptr() - pbase());
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+  if (error_ != 0) return false;
+  if (pending > 0 && !write_all(fd_, buffer_.data(), pending)) {
+    error_ = errno != 0 ? errno : EIO;
+    return false;
+  }
+  return true;
+}
+
+OutputFileBuffer::int_type OutputFileBuffer::overflow(int_type c) {
+  if (!drain()) return traits_type::eof();
+  if (!traits_type::eq_int_type(c, traits_type::eof())) {
+    *pptr() = traits_type::to_char_type(c);
+    pbump(1);
+  }
+  return traits_type::not_eof(c);
+}
+
+int OutputFileBuffer::sync() {
+  return drain() ? 0 : -1;
 }
 
 StreamedFile::StreamedFile(std::string path)
-    : path_(std::move(path)), partial_path_(path_ + ".partial") {
-  errno = 0;
-  stream_.open(partial_path_, std::ios::binary | std::ios::trunc);
-  if (!stream_) throw write_error(partial_path_, errno);
+    : path_(std::move(path)), partial_path_(path_ + ".partial"), stream_(nullptr) {
+  fd_ = open_for_writing(partial_path_);
+  if (fd_ < 0) throw WriteError(partial_path_, errno);
+  buffer_ = std::make_unique<OutputFileBuffer>(fd_);
+  stream_.rdbuf(buffer_.get());
 }
 
-StreamedFile::~StreamedFile() = default;
+StreamedFile::~StreamedFile() {
+  if (fd_ < 0) return;
+  stream_.flush();
+  ::close(fd_);
+}
 
 void StreamedFile::commit() {
   if (committed_) return;
   committed_ = true;
-  // Renamed only after a successful flush and close: a file that could not be completed keeps
-  // its .partial name, so nothing under the final name is ever cut short.
-  errno = 0;
+  // Renamed only after every write, the flush and the close succeeded: a file that could not be
+  // completed keeps its .partial name, so nothing under the final name is ever cut short.
   stream_.flush();
-  const int error = errno;
-  stream_.close();
-  if (stream_.fail()) throw write_error(partial_path_, error != 0 ? error : errno);
+  int error = buffer_->error();
+  if (::close(fd_) != 0 && error == 0) error = errno;
+  fd_ = -1;
+  if (error != 0) throw WriteError(partial_path_, error);
   std::error_code ec;
   std::filesystem::rename(partial_path_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + partial_path_ + ": " + ec.message());
+  if (ec) throw WriteError(path_, ec.value());
+}
+
+void inject_write_failures(std::uint64_t first, std::uint64_t count) {
+  g_fail_count.store(count);
+  g_fail_first.store(first);
+}
+
+std::uint64_t output_write_count() {
+  return g_write_count.load();
 }
 
 }  // namespace vtr

@@ -18,7 +18,7 @@ RunRecorder::RunRecorder(const std::string& run_dir, const Scenario& scenario, c
       truth_(run_dir + "/truth.csv"),
       events_(run_dir + "/events.jsonl") {
   write_file_atomic(run_dir_ + "/scenario.resolved.yaml", write_scenario_yaml(scenario));
-  std::ofstream& out = truth_.stream();
+  std::ostream& out = truth_.stream();
   out << "t_s";
   for (std::size_t i = 0; i < world.body_count(); ++i) {
     if (world.body_kind(i) == BodyKind::kStatic) continue;
@@ -34,7 +34,7 @@ RunRecorder::RunRecorder(const std::string& run_dir, const Scenario& scenario, c
 }
 
 void RunRecorder::record_truth(const World& world) {
-  std::ofstream& out = truth_.stream();
+  std::ostream& out = truth_.stream();
   out << format_number(world.time_s());
   for (const std::size_t i : recorded_bodies_) {
     const BodyState s = world.state(i);
@@ -57,9 +57,25 @@ void RunRecorder::record_event(double t_s, const std::string& type, const nlohma
   events_.stream() << line.dump() << '\n';
 }
 
-void RunRecorder::finish(const RunSummary& summary) {
-  truth_.commit();
-  events_.commit();
+void RunRecorder::finish(RunSummary& summary) {
+  // A write that failed makes the run an error, said in events.jsonl (when it can still be
+  // written) and in summary.json; the file cut short keeps its .partial name.
+  const auto note_write_error = [&](const WriteError& failure) {
+    if (summary.outcome != "error") summary.message = failure.what();
+    summary.outcome = "error";
+  };
+  try {
+    truth_.commit();
+  } catch (const WriteError& failure) {
+    note_write_error(failure);
+    record_event(summary.sim_time_s, "error", {{"message", summary.message}});
+  }
+  record_event(summary.sim_time_s, "run_end", {{"outcome", summary.outcome}});
+  try {
+    events_.commit();
+  } catch (const WriteError& failure) {
+    note_write_error(failure);
+  }
   nlohmann::json j;
   j["vtr_version"] = vtr_version();
   j["scenario"] = scenario_.name;

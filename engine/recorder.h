@@ -39,8 +39,10 @@ class RunRecorder {
   /// Appends one line to events.jsonl: {"t_s": t, "type": type, ...fields}.
   void record_event(double t_s, const std::string& type,
                     const nlohmann::json& fields = nlohmann::json::object());
-  /// Commits the streams and writes summary.json. Call exactly once.
-  void finish(const RunSummary& summary);
+  /// Commits the streams and writes summary.json. Call exactly once. A stream that could not
+  /// be written turns `summary` into outcome "error" with the file and the OS reason; a
+  /// summary.json that cannot be written throws WriteError.
+  void finish(RunSummary& summary);
 
  private:
   std::string run_dir_;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "engine/atomic_file.h"
 #include "engine/input_error.h"
 #include "engine/number_format.h"
 #include "engine/render/gl_range_renderer.h"
@@ -251,14 +252,30 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
     summary.outcome = "error";
     summary.message = failure.what();
     recorder.record_event(world.time_s(), "error", {{"message", summary.message}});
+  } catch (const WriteError& failure) {
+    // A full disk (or another write fault) ends the run as an error that names the file and the
+    // OS reason; every file already complete stays, the one cut short keeps its .partial name.
+    summary.outcome = "error";
+    summary.message = failure.what();
   }
   summary.steps = world.step_index();
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
-  if (pipeline_set) pipeline_set->finish(world, summary.metrics);
-  if (sensor_set) summary.frames = sensor_set->finish();
+  const auto note_write_error = [&summary](const WriteError& failure) {
+    if (summary.outcome != "error") summary.message = failure.what();
+    summary.outcome = "error";
+  };
+  try {
+    if (pipeline_set) pipeline_set->finish(world, summary.metrics);
+  } catch (const WriteError& failure) {
+    note_write_error(failure);
+  }
+  try {
+    if (sensor_set) summary.frames = sensor_set->finish();
+  } catch (const WriteError& failure) {
+    note_write_error(failure);
+  }
   for (const auto& [kind, count] : world.warnings().counts()) summary.warnings[kind] = count;
-  recorder.record_event(world.time_s(), "run_end", {{"outcome", summary.outcome}});
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   recorder.finish(summary);

@@ -45,6 +45,7 @@ add_dependencies(cli_test vtr)
 vtr_test(bad_input_catalogue_test integration/bad_input_catalogue_test.cc LIBS vtr_test_support
          LABELS integration)
 add_dependencies(bad_input_catalogue_test vtr)
+vtr_test(write_fault_test integration/write_fault_test.cc LIBS vtr_test_support LABELS integration)
 add_dependencies(determinism_test vtr)
 
 # DESIGN.md dependency rule, checked on the sources too (the CMake link check runs at configure).
