@@ -46,6 +46,7 @@ vtr_test(bad_input_catalogue_test integration/bad_input_catalogue_test.cc LIBS v
          LABELS integration)
 add_dependencies(bad_input_catalogue_test vtr)
 vtr_test(write_fault_test integration/write_fault_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(readme_yaml_test integration/readme_yaml_test.cc LIBS vtr_test_support vtr_sweep LABELS docs)
 add_dependencies(determinism_test vtr)
 
 # DESIGN.md dependency rule, checked on the sources too (the CMake link check runs at configure).
