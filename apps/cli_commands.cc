@@ -36,6 +36,16 @@ const char* const kRunFiles[] = {"summary.json",
                                  "report.html"};
 const char* const kRunDirs[] = {"frames", "report"};
 
+// One of kRunFiles or kRunDirs, or a temp file of one (NAME.tmp-PID-N).
+bool is_run_entry(const std::string& name) {
+  const std::string base = name.substr(0, name.find(".tmp-"));
+  for (const char* file : kRunFiles)
+    if (base == file) return true;
+  for (const char* sub : kRunDirs)
+    if (name == sub) return true;
+  return false;
+}
+
 std::string utc_stamp() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -71,16 +81,30 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
     }
     if (p == p.parent_path()) break;
   }
-  if (fs::exists(dir + "/summary.json", ec)) {
-    if (!command.overwrite) {
-      SourceLocation loc;
-      loc.file = dir;
-      throw InputError(loc, "--out",
-                       "already holds a finished run (summary.json); choose another "
-                       "--out or pass --overwrite");
+  if (fs::exists(dir + "/summary.json", ec) && !command.overwrite) {
+    throw InputError(out_location, "--out",
+                     "already holds a finished run (summary.json); choose another "
+                     "--out or pass --overwrite");
+  }
+  // A run directory holds the files of one run only. Like git refusing to clobber untracked
+  // files, vtr never removes what it did not write: a directory with other files is refused.
+  if (fs::is_directory(dir, ec)) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (!is_run_entry(name)) {
+        throw InputError(out_location, "--out",
+                         "holds '" + name +
+                             "', which is not a file of a vtr run; a run directory holds one "
+                             "run only: move it or choose another --out");
+      }
     }
+    // What is left of an earlier run (finished and --overwrite given, or killed) goes, so that
+    // none of its files (a frame past the new run's end) stays beside the new run's.
     for (const char* file : kRunFiles) fs::remove(dir + "/" + file, ec);
     for (const char* sub : kRunDirs) fs::remove_all(dir + "/" + sub, ec);
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+        fs::remove(entry.path(), ec);
   }
   fs::create_directories(dir, ec);
   if (ec) throw InputError(out_location, "--out", "cannot create the directory: " + ec.message());

@@ -519,6 +519,11 @@ std::vector<BadInput> cli_rows() {
          std::ofstream(dir + "/base.yaml") << kBase;
          copy_into(templates().run_dir, dir + "/r");
        }},
+      {"--out holding files vtr did not write",
+       {{"s.yaml", kBase}, {"r/notes.txt", "mine"}},
+       "run s.yaml --out r --overwrite",
+       2,
+       "r: --out: holds 'notes.txt', which is not a file of a vtr run"},
       {"pixels-on-target --fov nan",
        {},
        "pixels-on-target --fov nan --out p",

@@ -83,17 +83,26 @@ TEST(Cli, OverwriteLeavesNothingOfTheEarlierRun) {
   const std::string dir = base + "/run", fresh = base + "/fresh";
   ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --out " + dir + " >/dev/null 2>&1"), 0);
   ASSERT_TRUE(fs::exists(dir + "/frames/lidar/000050_range.png"));
+  // A file vtr did not write is never removed: the directory is refused until it is moved.
   std::ofstream(dir + "/notes.txt") << "the user's own file\n";
+  std::string err;
+  EXPECT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --set duration_s=0.4 --overwrite --out " +
+                                dir + " 2>&1 >/dev/null",
+                            &err),
+            2);
+  EXPECT_NE(err.find(dir + ": --out: holds 'notes.txt', which is not a file of a vtr run"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(test::read_file(dir + "/notes.txt"), "the user's own file\n");
+  EXPECT_TRUE(fs::exists(dir + "/frames/lidar/000050_range.png"));  // the old run, untouched
+  fs::remove(dir + "/notes.txt");
   ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --set duration_s=0.4 --overwrite --out " +
                             dir + " >/dev/null 2>&1"),
             0);
   ASSERT_EQ(test::run_shell(kVtr + " run flash_lidar_demo --set duration_s=0.4 --out " + fresh +
                             " >/dev/null 2>&1"),
             0);
-  std::vector<std::string> expected = files_below(fresh);
-  expected.push_back("notes.txt");  // not vtr's: kept
-  std::sort(expected.begin(), expected.end());
-  EXPECT_EQ(files_below(dir), expected);
+  EXPECT_EQ(files_below(dir), files_below(fresh));
   EXPECT_EQ(test::read_file(dir + "/frames/lidar/index.csv"),
             test::read_file(fresh + "/frames/lidar/index.csv"));
 }
