@@ -36,8 +36,10 @@ const char* const kRunFiles[] = {"summary.json",
                                  "report.html"};
 const char* const kRunDirs[] = {"frames", "report"};
 
-// One of kRunFiles or kRunDirs, or a temp file of one (NAME.tmp-PID-N).
+// One of kRunFiles or kRunDirs, a temp file of one (NAME.tmp-PID-N), or the log `vtr sweep`
+// opens for the run before starting it (kept: the run itself writes its stderr there).
 bool is_run_entry(const std::string& name) {
+  if (name == "vtr.log") return true;
   const std::string base = name.substr(0, name.find(".tmp-"));
   for (const char* file : kRunFiles)
     if (base == file) return true;
