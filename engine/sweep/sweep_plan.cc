@@ -1,5 +1,7 @@
 #include "engine/sweep/sweep_plan.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 
@@ -45,7 +47,33 @@ bool in_shard(std::size_t index, int shard, int count) {
   return static_cast<int>(index % static_cast<std::size_t>(count)) == shard - 1;
 }
 
+std::uint64_t sweep_run_count(const SweepSpec& spec) {
+  std::uint64_t count = 1;
+  const auto times = [&count](std::uint64_t n) {
+    n = std::max<std::uint64_t>(n, 1);
+    count = count > UINT64_MAX / n ? UINT64_MAX : count * n;
+  };
+  for (const GridAxis& axis : spec.grid) times(axis.values.size());
+  times(spec.random_samples);
+  times(spec.seeds.size());
+  return count;
+}
+
 SweepPlan plan_sweep(const SweepSpec& spec) {
+  if (const std::uint64_t runs = sweep_run_count(spec); runs > kMaxSweepRuns) {
+    SourceLocation loc;
+    loc.file = spec.file;
+    std::string parts;
+    for (const GridAxis& axis : spec.grid)
+      parts += (parts.empty() ? "grid " : " x ") + std::to_string(axis.values.size());
+    if (spec.random_samples > 0)
+      parts += (parts.empty() ? "" : ", ") + std::to_string(spec.random_samples) + " samples";
+    if (!spec.seeds.empty())
+      parts += (parts.empty() ? "" : ", ") + std::to_string(spec.seeds.size()) + " seeds";
+    throw InputError(loc, "",
+                     "the sweep has " + (runs == UINT64_MAX ? "over 2^64" : std::to_string(runs)) +
+                         " runs (" + parts + "); at most " + std::to_string(kMaxSweepRuns));
+  }
   SweepPlan plan;
   plan.spec = spec;
   for (const GridAxis& axis : spec.grid) plan.axes.push_back(axis.path);

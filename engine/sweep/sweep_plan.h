@@ -31,8 +31,17 @@ struct SweepPlan {
   std::vector<SweepRun> runs;     ///< in expansion order
 };
 
-/// Expands grid x random samples x seeds. Deterministic: the same spec gives the same runs,
-/// values and ids on every machine. Throws InputError when two runs would be identical.
+/// Most runs one sweep may have: plan_sweep refuses more (a few short lines of grid, samples and
+/// seeds could otherwise ask for 10^12 runs and exhaust memory before anything runs).
+inline constexpr std::uint64_t kMaxSweepRuns = 1000000;
+
+/// Runs of the expansion: each grid axis's value count x random samples x seeds (each at least
+/// 1), saturating at UINT64_MAX.
+std::uint64_t sweep_run_count(const SweepSpec& spec);
+
+/// Expands grid x random samples x seeds. Throws InputError past kMaxSweepRuns runs. Deterministic:
+/// the same spec gives the same runs, values and ids on every machine. Throws InputError when two
+/// runs would be identical.
 SweepPlan plan_sweep(const SweepSpec& spec);
 
 /// The stable id of a run: FNV-1a 64 of "vtr-run-v1", the scenario as written, every override
