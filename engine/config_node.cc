@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -277,7 +278,67 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return buffer.str();
 }
 
+namespace {
+
+// Length of the UTF-8 sequence at text[i], or 0 when it is not valid UTF-8 (overlong forms,
+// surrogates and code points past U+10FFFF included).
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // the range of the second byte
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c == 0xE0)
+    n = 3, lo = 0xA0;
+  else if (c >= 0xE1 && c <= 0xEC)
+    n = 3;
+  else if (c == 0xED)
+    n = 3, hi = 0x9F;
+  else if (c >= 0xEE && c <= 0xEF)
+    n = 3;
+  else if (c == 0xF0)
+    n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3)
+    n = 4;
+  else if (c == 0xF4)
+    n = 4, hi = 0x8F;
+  else
+    return 0;
+  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return n;
+}
+
+}  // namespace
+
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
+  // YAML files are printable UTF-8 text (YAML 1.2 Sec. 5.1: no control characters but tab and
+  // line breaks). yaml-cpp passes other bytes into names and values (and turns a NUL into a
+  // broken UTF-8 sequence), which fail only later, where they are written as JSON (manifest.json,
+  // summary.json).
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool control = (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F;
+    const std::size_t n = control ? 0 : utf8_length(text, i);
+    if (n == 0) {
+      SourceLocation loc;
+      loc.file = file;
+      loc.line = line;
+      loc.column = column;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw InputError(loc, "",
+                       std::string(control ? "control character " : "not UTF-8 text: byte ") + hex +
+                           " (YAML files are printable UTF-8 text)");
+    }
+    if (text[i] == '\n') ++line, column = 0;
+    i += n;
+    ++column;
+  }
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {

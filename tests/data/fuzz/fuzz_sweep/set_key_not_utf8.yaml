@@ -1,0 +1,4 @@
+name: l
+scenario: ../ground_test_fov30.yaml
+set:
+ ê:
