@@ -26,8 +26,10 @@ std::string cell_text(const nlohmann::json& value) {
   if (value.is_null()) return "";
   if (value.is_string()) return value.get<std::string>();
   if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
-  if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
+  // Unsigned first: is_number_integer() holds for unsigned too, and a seed of 2^63 or more read
+  // as int64 would print negative.
   if (value.is_number_unsigned()) return std::to_string(value.get<std::uint64_t>());
+  if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
   if (value.is_number()) return format_number(value.get<double>());
   return value.dump();
 }
@@ -48,8 +50,11 @@ bool run_is_complete(const std::string& run_dir, nlohmann::json* summary) {
   if (text.empty()) return false;
   const nlohmann::json parsed = nlohmann::json::parse(text, nullptr, false);
   if (parsed.is_discarded() || !parsed.is_object() || !parsed.contains("outcome")) return false;
-  const std::string outcome = parsed.value("outcome", "");
+  // A summary is user-editable: an outcome that is not a string, or metrics that are not an
+  // object, make it incomplete rather than throw nlohmann's type errors out of collect.
+  const nlohmann::json& outcome = parsed.at("outcome");
   if (outcome != "ok" && outcome != "error") return false;
+  if (parsed.contains("metrics") && !parsed.at("metrics").is_object()) return false;
   if (summary != nullptr) *summary = parsed;
   return true;
 }
@@ -126,7 +131,7 @@ SweepPlan read_sweep_manifest(const std::string& sweep_dir) {
   const std::string text = read_all(file);
   const nlohmann::json manifest = nlohmann::json::parse(text, nullptr, false);
   if (text.empty() || manifest.is_discarded() || !manifest.is_object() ||
-      manifest.value("format", "") != "vtr-sweep-manifest-1")
+      !manifest.contains("format") || manifest.at("format") != "vtr-sweep-manifest-1")
     throw std::runtime_error(sweep_dir + ": not a sweep directory (no readable manifest.json)");
   // Every field is checked for its type and, where it becomes a path, for its shape: a manifest
   // is user-editable input, and a run id of "../x" must never reach the file system.
