@@ -62,10 +62,9 @@ namespace {
 // The motion controller (seed 000 Sec. 3.2, the Arduino) and the drive physics of one robot.
 class GroundRobotDrive {
  public:
-  GroundRobotDrive(const GroundRobotParams& p, std::size_t base, std::size_t turret,
-                   std::size_t head, btHingeConstraint* pan, btSliderConstraint* lift,
-                   std::shared_ptr<GroundRobotPort> port)
-      : p_(p), base_(base), turret_(turret), head_(head), pan_(pan), lift_(lift), port_(port) {}
+  GroundRobotDrive(const GroundRobotParams& p, std::size_t base, btHingeConstraint* pan,
+                   btSliderConstraint* lift, std::shared_ptr<GroundRobotPort> port)
+      : p_(p), base_(base), pan_(pan), lift_(lift), port_(port) {}
 
   // A command clamped to [lo, hi]; a command outside counts a value_clamped warning.
   double clamped(World& world, const char* field, double value, double lo, double hi) const {
@@ -162,7 +161,7 @@ class GroundRobotDrive {
 
  private:
   GroundRobotParams p_;
-  std::size_t base_, turret_, head_;
+  std::size_t base_;
   btHingeConstraint* pan_;
   btSliderConstraint* lift_;
   std::shared_ptr<GroundRobotPort> port_;
@@ -260,7 +259,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   port->command.lift_height_m = p.lift_initial_m;
   port->feedback.lift_height_m = p.lift_initial_m;
   world.set_port(entity.name, port);
-  auto drive = std::make_shared<GroundRobotDrive>(p, base, turret, head, pan_raw, lift_raw, port);
+  auto drive = std::make_shared<GroundRobotDrive>(p, base, pan_raw, lift_raw, port);
   world.add_substep_callback(
       [drive](World& w, double t_s, double h_s) { drive->substep(w, t_s, h_s); });
 }
