@@ -13,14 +13,26 @@ option(VTR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(VTR_WERROR "Treat warnings as errors" ON)
 option(VTR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VTR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VTR_BUILD_APPS "Build the vtr command-line program (the tests need it)" ON)
+option(VTR_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang; preset fuzz)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+add_compile_options(-Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wshadow=local)  # GCC's spelling; clang has no -Wshadow=local
+endif()
 if(VTR_WERROR)
   add_compile_options(-Werror)
 endif()
 if(VTR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(VTR_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VTR_BUILD_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Coverage instrumentation on every library; the fuzz executables link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -45,7 +57,9 @@ add_subdirectory(controllers)  # flight code
 add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(pipelines)    # frames -> flight code -> commands, judged
-add_subdirectory(apps)
+if(VTR_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
 
 if(VTR_BUILD_TESTS)
   enable_testing()
@@ -53,6 +67,9 @@ if(VTR_BUILD_TESTS)
 endif()
 if(VTR_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VTR_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The flight-code dependency rule of DESIGN.md: fail the configure step if it is ever broken.

@@ -5,7 +5,10 @@
 #   bootstrap.sh test                      -> runs the whole test suite through ctest
 #   bootstrap.sh build                     -> only installs and builds
 #   bootstrap.sh bench                     -> installs (with the MuJoCo peer) and builds; bench/run
-# Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan).
+#   bootstrap.sh fuzz                      -> installs (with clang and libFuzzer) and builds the
+#                                            preset fuzz; scripts/fuzz_smoke.sh runs the targets
+# Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan;
+# "fuzz" for mode fuzz).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -21,6 +24,8 @@ packages=(
 if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation libmujoco-dev); fi
 # bench/run: the MuJoCo renderer is the peer that the rendering benchmarks compare against.
 if [ "${1:-build}" = bench ]; then packages+=(libmujoco-dev); fi
+# tests/fuzz: libFuzzer and the sanitizer runtimes come with Debian's clang 14.
+if [ "${1:-build}" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,6 +42,7 @@ if ((${#missing[@]})); then
 fi
 
 preset=${VTR_PRESET:-release}
+if [ "${1:-build}" = fuzz ]; then preset=${VTR_PRESET:-fuzz}; fi
 build_dir=${VTR_BUILD_DIR:-build/$preset}
 jobs=$(nproc)
 cmake --preset "$preset" -B "$build_dir" >&2
@@ -51,7 +57,7 @@ fi
 mode=${1:-build}
 shift || true
 case "$mode" in
-  build | bench) ;;
+  build | bench | fuzz) ;;
   run)
     # The main job: the default scenario, then its report (RUN/report.html); prints RUN.
     set +e
@@ -65,5 +71,5 @@ case "$mode" in
     exit "$code"
     ;;
   test) cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
-  *) echo "usage: $0 {build|bench|run|test} [args...]" >&2; exit 2 ;;
+  *) echo "usage: $0 {build|bench|fuzz|run|test} [args...]" >&2; exit 2 ;;
 esac

@@ -167,3 +167,7 @@ vtr_test(render_view_test engine/render/render_view_test.cc LIBS vtr_render)
 vtr_test(csv_table_test engine/csv_table_test.cc LIBS vtr_engine)
 vtr_test(input_error_test engine/input_error_test.cc LIBS vtr_engine)
 vtr_test(config_node_test engine/config_node_test.cc LIBS vtr_engine)
+
+# Fuzz regressions: tests/data/fuzz/ and the seed corpora through the fuzz targets (label
+# fuzz-regression; the libFuzzer build is the preset fuzz, tests/fuzz/CMakeLists.txt).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
