@@ -59,6 +59,6 @@ int main(int argc, char** argv) {
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   }
   if (!seed_dir.empty()) fs::remove_all(seed_dir);
-  std::cout << inputs.size() << " passed, 0 failed" << std::endl;
+  std::cout << "fuzz replay: " << inputs.size() << " inputs, no findings" << std::endl;
   return 0;
 }
