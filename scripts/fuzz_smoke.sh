@@ -88,7 +88,8 @@ if ((${#failed[@]})); then
     echo "fuzz: $t FOUND SOMETHING (build/fuzz/findings/$t.log):" >&2
     grep -E 'ERROR: |SUMMARY: |fuzz: |Test unit written' "$build_dir/findings/$t.log" | head -20 >&2 || true
   done
-  echo "fuzz: ${#targets[@]} targets, ${#failed[@]} with findings" >&2
+  echo "fuzz: $((${#targets[@]} - ${#failed[@]})) passed, ${#failed[@]} failed"
   exit 1
 fi
 echo "fuzz: ${#targets[@]} targets ran ${seconds} s each, no findings"
+echo "fuzz: ${#targets[@]} passed, 0 failed"
