@@ -55,7 +55,11 @@ run_one() {
               -artifact_prefix="$findings/")
   if [ -n "$dict" ]; then args+=(-dict="$dict"); fi
   "$build_dir/tests/fuzz/$t" "${args[@]}" "$work" "$build_dir/corpus/$t" \
-    > "$build_dir/findings/$t.log" 2>&1
+    > "$build_dir/findings/$t.log" 2>&1 &
+  local pid=$! rc=0
+  wait "$pid" || rc=$?
+  rm -rf "/dev/shm/vtr-fuzz-$pid"  # the target's scratch folder, left behind by a crash
+  return "$rc"
 }
 
 failed=()
