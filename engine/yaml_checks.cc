@@ -72,6 +72,14 @@ void check_utf8(const std::string& text, const std::string& file) {
   int line = 1;
   int column = 1;
   for (std::size_t i = 0; i < text.size();) {
+    // YAML 1.2 Sec. 5.1: printable text, no control characters but tab and line breaks
+    // (yaml-cpp passes them into names and values, or turns a NUL into a broken sequence).
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      fail_at(file, line, column,
+              std::string("control character 0x") + "0123456789abcdef"[c >> 4] +
+                  "0123456789abcdef"[c & 15] + " (YAML files are printable UTF-8 text)");
+    }
     const std::size_t n = utf8_sequence_length(text, i);
     if (n == 0) {
       fail_at(file, line, column,

@@ -16,7 +16,7 @@ inline constexpr std::size_t kMaxYamlNodes = 20'000'000;
 
 /// Throws InputError at the file:line:column (column in bytes, as yaml-cpp counts) of the first
 /// byte that is not part of valid UTF-8 (overlong forms, surrogates and code points past
-/// U+10FFFF are invalid too).
+/// U+10FFFF are invalid too), or that is a control character other than tab, CR and LF.
 void check_utf8(const std::string& text, const std::string& file);
 
 /// Throws InputError if `root` (parsed from `text`) uses a tag, holds a quoted scalar whose

@@ -173,3 +173,7 @@ vtr_test(csv_table_test engine/csv_table_test.cc LIBS vtr_engine)
 vtr_test(input_error_test engine/input_error_test.cc LIBS vtr_engine)
 vtr_test(config_node_test engine/config_node_test.cc LIBS vtr_engine)
 vtr_test(yaml_checks_test engine/yaml_checks_test.cc LIBS vtr_engine)
+
+# Fuzz regressions: tests/data/fuzz/ and the seed corpora through the fuzz targets (label
+# fuzz-regression; the libFuzzer build is the preset fuzz, tests/fuzz/CMakeLists.txt).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)

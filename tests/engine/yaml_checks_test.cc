@@ -41,6 +41,12 @@ TEST(YamlChecks, Utf8OfEveryLengthPassesAndEachKindOfBadByteIsPlaced) {
   EXPECT_NE(utf8_error("\xF4\x90\x80\x80").find("byte 0xf4"), std::string::npos);
   EXPECT_NE(utf8_error("\xF5\x80\x80\x80").find("byte 0xf5"), std::string::npos);
   EXPECT_NE(utf8_error("ok \xE2\x82").find("f.yaml:1:4:"), std::string::npos);
+  // Control characters other than tab and line breaks: a NUL, an escape, DEL.
+  EXPECT_EQ(utf8_error("a: \tb\r\n"), "");
+  EXPECT_EQ(utf8_error(std::string("a: x\0y", 7)),
+            "f.yaml:1:5: control character 0x00 (YAML files are printable UTF-8 text)");
+  EXPECT_NE(utf8_error("a: \x1b[0m").find("control character 0x1b"), std::string::npos);
+  EXPECT_NE(utf8_error("a: \x7f").find("control character 0x7f"), std::string::npos);
   // Columns count bytes, as yaml-cpp's do: the bad byte after two 2-byte letters is column 5.
   EXPECT_NE(utf8_error("\xC3\xA9\xC3\xA9\xFF").find("f.yaml:1:5:"), std::string::npos);
 }

@@ -585,7 +585,7 @@ std::vector<BadInput> sweeps_rows() {
        with(sweep + "grid:\n  entities.ball.mass_kg: [1, 2]\nseeds: 1000000\n"), "sweep sw.yaml", 2,
        "the sweep would plan 2000000 runs, over max_runs = 100000"},
       {"max_runs of zero", with(sweep + "max_runs: 0\n"), "sweep sw.yaml", 2,
-       "sw.yaml:3:11: max_runs: must be between 1 and 10000000"},
+       "sw.yaml:3:11: max_runs: must be between 1 and 1000000"},
       {"one path on the grid and random",
        with(sweep + "grid:\n  entities.ball.mass_kg: [1, 2]\nrandom:\n  samples: 2\n  axes:\n    "
                     "entities.ball.mass_kg: {uniform: [1, 2]}\n"),
