@@ -270,6 +270,12 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   } catch (const WriteError& failure) {
     note_write_error(failure);
   }
+  // A pipeline's "timeout" means the run reached its end without a verdict; a run cut short by a
+  // signal or an error did not, so the verdict says what happened instead.
+  if (summary.outcome != "ok" && summary.metrics.contains("outcome") &&
+      summary.metrics["outcome"] == "timeout") {
+    summary.metrics["outcome"] = summary.outcome;
+  }
   try {
     if (sensor_set) summary.frames = sensor_set->finish();
   } catch (const WriteError& failure) {

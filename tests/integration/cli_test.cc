@@ -276,8 +276,9 @@ TEST(Cli, SigtermWhileLoadingExitsWith130AndWritesNothing) {
 
 TEST(Cli, SighupEndsARunLikeSigterm) {
   const std::string dir = test::make_temp_dir("cli-hup");
-  const pid_t pid =
-      spawn_vtr({"run", "conference_room", "--set", "duration_s=100000", "--out", dir + "/run"});
+  // A ground test, stopped long before the robot reaches the drogue: its verdict must say
+  // "interrupted", not "timeout" (issue 15 item 12).
+  const pid_t pid = spawn_vtr({"run", "ground_test_fov30", "--out", dir + "/run"});
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for_handler(pid, SIGHUP));
   // Let it reach the physics loop: the run directory's events file appears when it starts.
@@ -286,6 +287,7 @@ TEST(Cli, SighupEndsARunLikeSigterm) {
   EXPECT_EQ(wait_exit_code(pid), 130);
   const auto summary = nlohmann::json::parse(test::read_file(dir + "/run/summary.json"));
   EXPECT_EQ(summary["outcome"], "interrupted");
+  EXPECT_EQ(summary["metrics"]["outcome"], "interrupted");
   EXPECT_TRUE(fs::exists(dir + "/run/truth.csv"));
 }
 
