@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/progress_bar.h"
 #include "apps/scenario_source.h"
 #include "engine/input_error.h"
 #include "engine/runner.h"
@@ -116,13 +117,8 @@ std::string prepare_run_dir(const RunCommand& command, const std::string& scenar
   return dir;
 }
 
-void print_progress(std::int64_t step, std::int64_t total) {
-  const int width = 40;
-  const int filled = static_cast<int>(width * step / std::max<std::int64_t>(1, total));
-  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-            << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
-            << (100 * step / std::max<std::int64_t>(1, total)) << "%" << std::flush;
-  if (step >= total) std::cerr << '\n';
+void print_progress(std::int64_t step, std::int64_t total, bool last) {
+  std::cerr << progress_bar_text(step, total, last) << std::flush;
 }
 
 }  // namespace

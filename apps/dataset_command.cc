@@ -146,6 +146,7 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   info.sensor = {{"sensor", sensor},
                  {"type", sensor_spec->type},
                  {"params", yaml_to_json(sensor_spec->params.yaml())}};
+  mark_randomised_params(info.sensor["params"], "sensors." + sensor + ".", axes);
   for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
   writer->begin(info);
 

@@ -23,10 +23,8 @@ Scenario load_named_scenario(const std::string& argument, const ScenarioOverride
   const std::string name = argument.empty() ? default_scenario_name() : argument;
   std::error_code ec;
   if (std::filesystem::exists(name, ec)) return load_scenario_file(name, overrides, extensions);
-  if (const ShippedScenario* shipped = find_shipped_scenario(name)) {
-    const std::string base_dir = std::filesystem::path(shipped->source_path).parent_path().string();
-    return load_scenario_text(shipped->text, shipped->source_path, base_dir, overrides, extensions);
-  }
+  if (const ShippedScenario* shipped = find_shipped_scenario(name))
+    return load_shipped_scenario(*shipped, overrides, extensions);
   std::vector<std::string> names;
   for (const auto& s : shipped_scenarios()) names.push_back(s.name);
   SourceLocation loc;

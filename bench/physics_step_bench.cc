@@ -14,10 +14,7 @@
 namespace {
 
 vtr::Scenario load_shipped(const char* name, const vtr::Extensions& extensions) {
-  const vtr::ShippedScenario* shipped = vtr::find_shipped_scenario(name);
-  const std::string source = shipped->source_path;
-  return vtr::load_scenario_text(shipped->text, source, source.substr(0, source.rfind('/')), {},
-                                 extensions);
+  return vtr::load_shipped_scenario(*vtr::find_shipped_scenario(name), {}, extensions);
 }
 
 // Times World::step() (dt_s of physics, all substeps) of the scenario's world.

@@ -6,9 +6,24 @@ string(REPLACE ";" "|" scenario_file_arg "${VTR_SCENARIO_FILES}")
 add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded} -DDEFAULT=${VTR_DEFAULT_SCENARIO}
+          -DROOT=${PROJECT_SOURCE_DIR}
           -DFILES=${scenario_file_arg} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
   DEPENDS ${VTR_SCENARIO_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
   COMMENT "Embedding shipped scenarios"
+  VERBATIM)
+
+# The files the shipped scenarios and the built-in models read (meshes), compiled in as well
+# (engine/shipped_files.h: paths "shipped:models/assets/NAME").
+file(GLOB VTR_SHIPPED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/assets/*)
+list(SORT VTR_SHIPPED_FILES)
+set(embedded_files ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cc)
+string(REPLACE ";" "|" shipped_file_arg "${VTR_SHIPPED_FILES}")
+add_custom_command(
+  OUTPUT ${embedded_files}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_files} -DROOT=${PROJECT_SOURCE_DIR}
+          -DFILES=${shipped_file_arg} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${VTR_SHIPPED_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding shipped files"
   VERBATIM)
 
 vtr_library(vtr_engine
@@ -37,6 +52,7 @@ vtr_library(vtr_engine
   scenario.cc
   scenario_loader.cc
   scenario_writer.cc
+  shipped_files.cc
   shipped_scenarios.cc
   spawn.cc
   stop_request.cc
@@ -45,7 +61,8 @@ vtr_library(vtr_engine
   world_render_scene.cc
   yaml_checks.cc
   yaml_json.cc
-  ${embedded})
+  ${embedded}
+  ${embedded_files})
 target_compile_definitions(vtr_engine PRIVATE VTR_VERSION="${PROJECT_VERSION}")
 target_include_directories(vtr_engine SYSTEM PUBLIC ${PCG_INCLUDE_DIR})
 add_subdirectory(render)

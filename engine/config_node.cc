@@ -319,6 +319,7 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
     throw InputError(loc, "",
                      "a second YAML document starts here (after '---'); a vtr file holds one");
   }
+  check_alias_expansion(text, file);
   check_yaml_tree(documents.front(), text, file);
   return documents.front();
 }

@@ -5,6 +5,7 @@
 
 #include "engine/did_you_mean.h"
 #include "engine/scenario_loader.h"
+#include "engine/shipped_files.h"
 
 namespace vtr {
 namespace {
@@ -62,9 +63,20 @@ ShapeSpec load_shape(const ConfigNode& node, const std::string& base_dir) {
       shape.mesh_scale = body.get<Eigen::Vector3d>("scale", Eigen::Vector3d::Ones());
       body.check(shape.mesh_scale.minCoeff() > 0.0, "scale", "every scale factor must be > 0");
     }
-    std::filesystem::path path(file);
-    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
-    shape.mesh_file = std::filesystem::absolute(path).lexically_normal().string();
+    if (is_shipped_path(file)) {
+      shape.mesh_file =
+          resolve_shipped_path(std::string(kShippedPrefix), file.substr(kShippedPrefix.size()));
+      if (shape.mesh_file.empty()) body.child("file").fail("not a shipped file's path: " + file);
+    } else if (is_shipped_path(base_dir) && std::filesystem::path(file).is_relative()) {
+      // A shipped scenario's relative path names a shipped file (vtr needs no source tree).
+      shape.mesh_file = resolve_shipped_path(base_dir, file);
+      if (shape.mesh_file.empty())
+        body.child("file").fail("climbs out of the shipped files: " + file);
+    } else {
+      std::filesystem::path path(file);
+      if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+      shape.mesh_file = std::filesystem::absolute(path).lexically_normal().string();
+    }
     try {
       shape.mesh = std::make_shared<const TriangleMesh>(
           load_mesh_file(shape.mesh_file, shape.mesh_scale, body.child_path("file")));

@@ -31,6 +31,10 @@ struct ModelType {
   std::function<std::vector<ParamRow>()> describe;
   /// Adds the model's bodies (named "ENTITY/PART"), constraints and force callbacks.
   std::function<void(const EntitySpec& entity, const Scenario& scenario, World& world)> build;
+  /// Only for a model that flies the world frame through the air (a tanker, see
+  /// AirMass::set_frame_motion): the true airspeed its resolved params give, m/s. The loader uses
+  /// it to refuse Dryden turbulence without a mean airspeed before the run.
+  std::function<double(const ParamSet& params)> frame_airspeed_mps;
 };
 
 /// A `sensors[]` or `pipelines[]` type.

@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "engine/input_error.h"
 
@@ -57,9 +55,8 @@ std::string confined_gltf_uri(const std::string& uri) {
   return decoded;
 }
 
-void check_gltf_uris(const std::string& path, const std::string& key_path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+void check_gltf_uris(const std::string& bytes, const std::string& path,
+                     const std::string& key_path) {
   const nlohmann::json gltf = nlohmann::json::parse(gltf_json_text(bytes), nullptr, false);
   if (gltf.is_discarded() || !gltf.is_object()) return;
   for (const char* group : {"buffers", "images"}) {

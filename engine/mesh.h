@@ -44,7 +44,8 @@ inline constexpr std::size_t kMaxGltfNodeVisits = 1'000'000;
 /// `scale` multiplies each axis after that. Throws InputError (file, no line) when the file is
 /// missing, unreadable, malformed, holds no triangles, a vertex that is not finite (NaN, inf),
 /// more than kMaxMeshVertices, or (glTF) a URI outside its folder or more than
-/// kMaxGltfNodeVisits node visits; key_path names the YAML key that asked.
+/// kMaxGltfNodeVisits node visits; key_path names the YAML key that asked. A path
+/// "shipped:models/assets/NAME" reads the copy compiled into vtr (engine/shipped_files.h).
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const std::string& key_path);
 

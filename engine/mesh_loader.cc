@@ -10,10 +10,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "engine/gltf_uris.h"
 #include "engine/input_error.h"
 #include "engine/mesh.h"
+#include "engine/shipped_files.h"
 
 namespace vtr {
 namespace {
@@ -235,15 +237,35 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
     append_gltf_node(model, child, world, depth + 1, visits, out, path, key_path);
 }
 
-TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
-  check_gltf_uris(path, key_path);
+// tinygltf's file access for the buffers and images a glTF names: shipped files from the
+// binary, others from disk.
+bool gltf_file_exists(const std::string& path, void* user) {
+  if (is_shipped_path(path)) return find_shipped_file(path) != nullptr;
+  return tinygltf::FileExists(path, user);
+}
+
+bool gltf_read_file(std::vector<unsigned char>* out, std::string* error, const std::string& path,
+                    void* user) {
+  if (!is_shipped_path(path)) return tinygltf::ReadWholeFile(out, error, path, user);
+  const ShippedFile* file = find_shipped_file(path);
+  if (file == nullptr) {
+    if (error != nullptr) *error = "no shipped file " + path;
+    return false;
+  }
+  out->assign(file->data, file->data + file->size);
+  return true;
+}
+
+TriangleMesh load_gltf(const std::string& bytes, const std::string& path,
+                       const std::string& key_path) {
+  check_gltf_uris(bytes, path, key_path);
   tinygltf::TinyGLTF loader;
   // tinygltf's own ExpandFilePath runs wordexp() on every URI; vtr's paths are taken as written,
   // and nothing is ever written.
   tinygltf::FsCallbacks files{};
-  files.FileExists = &tinygltf::FileExists;
+  files.FileExists = &gltf_file_exists;
   files.ExpandFilePath = [](const std::string& file, void*) { return file; };
-  files.ReadWholeFile = &tinygltf::ReadWholeFile;
+  files.ReadWholeFile = &gltf_read_file;
   files.WriteWholeFile = [](std::string* error, const std::string&,
                             const std::vector<unsigned char>&, void*) {
     if (error != nullptr) *error = "vtr never writes glTF files";
@@ -252,9 +274,14 @@ TriangleMesh load_gltf(const std::string& path, const std::string& key_path) {
   loader.SetFsCallbacks(files);
   tinygltf::Model model;
   std::string error, warning;
-  const bool binary = lower_extension(path) == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
-                         : loader.LoadASCIIFromFile(&model, &error, &warning, path);
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  const bool ok =
+      lower_extension(path) == ".glb"
+          ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                        reinterpret_cast<const unsigned char*>(bytes.data()),
+                                        static_cast<unsigned int>(bytes.size()), base_dir)
+          : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                       static_cast<unsigned int>(bytes.size()), base_dir);
   if (!ok) {
     std::string why = error.empty() ? warning : error;
     // tinygltf passes on nlohmann's exception text: keep its message, not its "[json.exception.
@@ -304,15 +331,21 @@ class ScopedAssimpLog {
   ScopedAssimpLog& operator=(const ScopedAssimpLog&) = delete;
 };
 
-TriangleMesh load_with_assimp(const std::string& path, const std::string& key_path) {
+// Reads the file at `path` through assimp, or `shipped`'s bytes (from memory, the extension as
+// the format hint) when it is given.
+TriangleMesh load_with_assimp(const std::string& path, const ShippedFile* shipped,
+                              const std::string& key_path) {
   TriangleMesh mesh;
   const ScopedAssimpLog log(mesh.load_warnings);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_PreTransformVertices | aiProcess_SortByPType;
+  const aiScene* scene = shipped != nullptr
+                             ? importer.ReadFileFromMemory(shipped->data, shipped->size, flags,
+                                                           lower_extension(path).substr(1).c_str())
+                             : importer.ReadFile(path, flags);
   if (scene == nullptr)
     mesh_error(path, key_path, std::string("cannot read mesh: ") + importer.GetErrorString());
   std::size_t skipped_faces = 0;
@@ -350,15 +383,25 @@ TriangleMesh load_with_assimp(const std::string& path, const std::string& key_pa
 
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const std::string& key_path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) mesh_error(path, key_path, "mesh file not found");
-  if (!std::filesystem::is_regular_file(path, ec))
-    mesh_error(path, key_path, "mesh path is not a regular file");
-  if (!std::ifstream(path, std::ios::binary).good())
-    mesh_error(path, key_path, "mesh file is not readable");
   const std::string ext = lower_extension(path);
-  TriangleMesh mesh = (ext == ".gltf" || ext == ".glb") ? load_gltf(path, key_path)
-                                                        : load_with_assimp(path, key_path);
+  const bool gltf = ext == ".gltf" || ext == ".glb";
+  const ShippedFile* shipped = nullptr;
+  std::string bytes;  // glTF only; assimp reads the file itself (an OBJ's .mtl beside it)
+  if (is_shipped_path(path)) {
+    shipped = find_shipped_file(path);
+    if (shipped == nullptr) mesh_error(path, key_path, "no shipped file has this name");
+    if (gltf) bytes.assign(shipped->bytes());
+  } else {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) mesh_error(path, key_path, "mesh file not found");
+    if (!std::filesystem::is_regular_file(path, ec))
+      mesh_error(path, key_path, "mesh path is not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in.good()) mesh_error(path, key_path, "mesh file is not readable");
+    if (gltf) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  TriangleMesh mesh =
+      gltf ? load_gltf(bytes, path, key_path) : load_with_assimp(path, shipped, key_path);
   if (mesh.triangles.empty()) mesh_error(path, key_path, "mesh holds no triangles");
   for (std::size_t v = 0; v < mesh.positions_m.size(); ++v) {
     const Eigen::Vector3f& p = mesh.positions_m[v];

@@ -245,7 +245,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
       sensors.capture_due(world);
       pipelines.after_step(world);
       if (options.progress && world.step_index() % progress_every == 0) {
-        options.progress(world.step_index(), total);
+        options.progress(world.step_index(), total, false);
       }
     }
   } catch (const RunFailure& failure) {
@@ -259,6 +259,8 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
     summary.message = failure.what();
   }
   summary.steps = world.step_index();
+  if (options.progress)
+    options.progress(summary.outcome == "ok" ? total : summary.steps, total, true);
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
   const auto note_write_error = [&summary](const WriteError& failure) {

@@ -18,7 +18,10 @@ namespace vtr {
 struct RunOptions {
   std::string run_dir;                      ///< created if missing; must not hold a finished run
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to end the run early
-  std::function<void(std::int64_t step, std::int64_t total)> progress;  ///< optional, every ~1 %
+  /// Optional: called every ~1 % of the steps with last = false, and once more with last = true
+  /// when the run has ended: with step == total for a complete run (also one that every pipeline
+  /// finished early), else with the step where it stopped.
+  std::function<void(std::int64_t step, std::int64_t total, bool last)> progress;
   /// Optional: pipelines added by the caller (not the scenario), stepped after the scenario's.
   std::function<std::vector<std::unique_ptr<SimPipeline>>(World&, const PipelineRuntime&)>
       extra_pipelines;

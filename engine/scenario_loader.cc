@@ -74,6 +74,27 @@ WorldSpec load_world(const ConfigNode& node) {
   return w;
 }
 
+// Dryden turbulence is carried by the mean airspeed (Taylor's frozen field): a tanker flying the
+// world frame gives it, else the steady wind does. Without either, the run could only fail at its
+// first step, so validation refuses it (the same rule as AirMass::step).
+void check_turbulence_airspeed(const ConfigNode& top, const Scenario& s,
+                               const Extensions& extensions) {
+  if (s.environment.turbulence.model != "dryden") return;
+  double airspeed = s.environment.wind.velocity_mps.norm();
+  for (const EntitySpec& entity : s.entities) {
+    const ModelType* type = entity.model.empty() ? nullptr : extensions.models.find(entity.model);
+    if (type != nullptr && type->frame_airspeed_mps)
+      airspeed = type->frame_airspeed_mps(entity.params);
+  }
+  if (airspeed >= 0.1) return;
+  top.child_or_null("environment")
+      .child_or_null("turbulence")
+      .child("model")
+      .fail("Dryden turbulence is carried by the mean airspeed, which is " +
+            format_number(airspeed) +
+            " m/s here; give environment.wind.velocity_mps (at least 0.1 m/s) or fly a tanker");
+}
+
 EnvironmentSpec load_environment(const ConfigNode& node) {
   node.expect_map();
   EnvironmentSpec e;
@@ -200,6 +221,7 @@ Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocum
   load_components(top.child_or_null("sensors"), extensions.sensors, "sensor", s, s.sensors);
   load_components(top.child_or_null("pipelines"), extensions.pipelines, "pipeline", s, s.pipelines);
   s.record = load_record(top.child_or_null("record"), s.physics);
+  check_turbulence_airspeed(top, s, extensions);
   top.reject_unknown_keys();
   return s;
 }
@@ -233,6 +255,12 @@ Scenario load_scenario_file(const std::string& path, const ScenarioOverrides& ov
   const std::string base_dir =
       std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
   return load_scenario_text(text, path, base_dir, overrides, extensions);
+}
+
+Scenario load_shipped_scenario(const ShippedScenario& shipped, const ScenarioOverrides& overrides,
+                               const Extensions& extensions) {
+  return load_scenario_text(shipped.text, shipped_scenario_label(shipped),
+                            shipped_scenario_base_dir(shipped), overrides, extensions);
 }
 
 }  // namespace vtr

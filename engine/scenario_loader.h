@@ -8,6 +8,7 @@
 
 #include "engine/extensions.h"
 #include "engine/scenario.h"
+#include "engine/shipped_scenarios.h"
 
 namespace vtr {
 
@@ -22,10 +23,16 @@ struct ScenarioOverrides {
 Scenario load_scenario_file(const std::string& path, const ScenarioOverrides& overrides,
                             const Extensions& extensions);
 
-/// Same, from text. `file_label` is used in messages; `base_dir` resolves relative paths.
+/// Same, from text. `file_label` is used in messages; `base_dir` resolves relative paths (a
+/// "shipped:" folder resolves them among the shipped files).
 Scenario load_scenario_text(const std::string& text, const std::string& file_label,
                             const std::string& base_dir, const ScenarioOverrides& overrides,
                             const Extensions& extensions);
+
+/// Same, for a scenario compiled into vtr: messages name it "NAME.yaml (shipped)", relative mesh
+/// paths resolve among the shipped files (engine/shipped_files.h), not on disk.
+Scenario load_shipped_scenario(const ShippedScenario& shipped, const ScenarioOverrides& overrides,
+                               const Extensions& extensions);
 
 /// Parses `text` as a choice among `options` (with a did-you-mean on failure).
 std::string parse_choice(const ConfigNode& node, const std::vector<std::string>& options);

@@ -2,6 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
+#include "engine/shipped_files.h"
+
 namespace vtr {
 
 const ShippedScenario* find_shipped_scenario(const std::string& name) {
@@ -9,6 +13,14 @@ const ShippedScenario* find_shipped_scenario(const std::string& name) {
     if (name == scenario.name) return &scenario;
   }
   return nullptr;
+}
+
+std::string shipped_scenario_label(const ShippedScenario& scenario) {
+  return std::filesystem::path(scenario.path).filename().string() + " (shipped)";
+}
+
+std::string shipped_scenario_base_dir(const ShippedScenario& scenario) {
+  return std::string(kShippedPrefix) + std::filesystem::path(scenario.path).parent_path().string();
 }
 
 std::string shipped_scenario_summary(const ShippedScenario& scenario) {

@@ -1,5 +1,11 @@
 #include "engine/yaml_checks.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <algorithm>
+#include <sstream>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -66,7 +72,86 @@ bool quoted_scalar_is_closed(const std::string& text, std::size_t open) {
   return false;
 }
 
+// Expanded node counts from the parser's events: a node counts 1, an alias the expanded size
+// of its anchor's node; the running total is the size of the expanded document so far.
+class ExpansionCounter final : public YAML::EventHandler {
+ public:
+  ExpansionCounter(const std::string& file, std::size_t max_nodes)
+      : file_(file), max_nodes_(max_nodes) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto found = sizes_.find(anchor);
+    add(mark, found == sizes_.end() ? 1 : found->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string&) override {
+    leaf(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    start(mark, anchor);
+  }
+  void OnSequenceEnd() override { end(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    start(mark, anchor);
+  }
+  void OnMapEnd() override { end(); }
+
+ private:
+  struct Open {
+    std::size_t size;  // expanded nodes of this collection so far, itself included
+    YAML::anchor_t anchor;
+  };
+  // Adds n expanded nodes to the document and to every open collection.
+  void add(const YAML::Mark& mark, std::size_t n) {
+    total_ = std::min(total_ + n, max_nodes_ + 1);
+    if (!open_.empty()) open_.back().size = std::min(open_.back().size + n, max_nodes_ + 1);
+    if (total_ > max_nodes_) {
+      fail_at(file_, mark.line + 1, mark.column + 1,
+              "the document expands to more than " + std::to_string(max_nodes_) +
+                  " nodes (aliases of aliases?)");
+    }
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void start(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    open_.push_back({0, anchor});  // its own 1 is counted in the parent's size below
+  }
+  void end() {
+    const Open done = open_.back();
+    open_.pop_back();
+    const std::size_t size = std::min(done.size + 1, max_nodes_ + 1);
+    if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = size;
+    if (!open_.empty()) open_.back().size = std::min(open_.back().size + done.size, max_nodes_ + 1);
+  }
+
+  const std::string& file_;
+  std::size_t max_nodes_;
+  std::size_t total_ = 0;
+  std::vector<Open> open_;
+  std::unordered_map<YAML::anchor_t, std::size_t> sizes_;
+};
+
 }  // namespace
+
+void check_alias_expansion(const std::string& text, const std::string& file,
+                           std::size_t max_nodes) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  ExpansionCounter counter(file, max_nodes);
+  try {
+    while (parser.HandleNextDocument(counter)) {
+    }
+  } catch (const YAML::Exception&) {
+    // A syntax error: the loader reports it, with its own message.
+  }
+}
 
 void check_utf8(const std::string& text, const std::string& file) {
   int line = 1;

@@ -19,6 +19,13 @@ inline constexpr std::size_t kMaxYamlNodes = 20'000'000;
 /// U+10FFFF are invalid too), or that is a control character other than tab, CR and LF.
 void check_utf8(const std::string& text, const std::string& file);
 
+/// Throws InputError at the alias that makes `text` expand past `max_nodes` nodes, each alias
+/// counted as the whole node it repeats. Counts the parser's events, so an alias bomb is refused
+/// after one pass over the text, not after walking millions of nodes. Text that does not parse
+/// is left to the loader to report.
+void check_alias_expansion(const std::string& text, const std::string& file,
+                           std::size_t max_nodes = kMaxYamlNodes);
+
 /// Throws InputError if `root` (parsed from `text`) uses a tag, holds a quoted scalar whose
 /// closing quote is missing (yaml-cpp reads such a string to the end of the file), or expands
 /// to more than `max_nodes` nodes.

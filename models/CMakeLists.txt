@@ -2,4 +2,3 @@ vtr_library(vtr_models builtin_models.cc conference_room.cc
   ground_robot.cc hose_aero.cc hose_drogue.cc hose_static_trail.cc ma3_drogue.cc mock_drogue.cc
   plane_movement.cc receiver_aircraft.cc scripted_part.cc tanker.cc)
 target_link_libraries(vtr_models PUBLIC vtr_engine vtr_interfaces vtr_controllers)
-target_compile_definitions(vtr_models PRIVATE VTR_MODEL_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")

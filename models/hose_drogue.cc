@@ -72,9 +72,8 @@ namespace {
 // An MA-3 asset turned to lead with its centre body, scaled, then shifted by `x` along +x.
 std::shared_ptr<const TriangleMesh> drogue_part(const std::string& asset, double scale, double x,
                                                 const std::string& entity) {
-  const TriangleMesh authored =
-      load_mesh_file(std::string(VTR_MODEL_ASSET_DIR) + "/" + asset,
-                     Eigen::Vector3d::Constant(scale), "entities." + entity);
+  const TriangleMesh authored = load_mesh_file(
+      "shipped:models/assets/" + asset, Eigen::Vector3d::Constant(scale), "entities." + entity);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(x, 0, 0);

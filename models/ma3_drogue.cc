@@ -33,7 +33,7 @@ namespace {
 std::size_t add_part(World& world, const EntitySpec& entity, const std::string& part,
                      const std::string& asset, double scale, const std::string& material,
                      const MotionSpec& motion, const Scenario& scenario) {
-  const std::string path = std::string(VTR_MODEL_ASSET_DIR) + "/" + asset;
+  const std::string path = "shipped:models/assets/" + asset;
   auto mesh = std::make_shared<TriangleMesh>(
       load_mesh_file(path, Eigen::Vector3d::Constant(scale), "entities." + entity.name));
   ShapeSpec shape;

@@ -79,6 +79,9 @@ ModelType tanker_model_type() {
   type.description = "tanker in straight, level flight: hose exit, ISA air, Dryden turbulence";
   declare_params<TankerParams>(type);
   type.build = build;
+  type.frame_airspeed_mps = [](const ParamSet& params) {
+    return params.get<TankerParams>().airspeed_mps;
+  };
   return type;
 }
 

@@ -13,6 +13,7 @@ namespace {
 struct Candidate {
   WeightedPoint point;  // (u, v, 1 / range)
   double range_m;
+  int pixel;  // row-major index in the frame
 };
 
 // Circle through three points, if they are not collinear.
@@ -80,7 +81,7 @@ DrogueCentreEstimate estimate_drogue_centre(const FlashLidarFrame& frame,
           std::max(p.intensity_floor_counts,
                    std::min(p.intensity_cap_counts, p.intensity_at_1m_counts / (range * range)));
       if (frame.intensity_counts[i] <= threshold) continue;
-      kept.push_back({{col + 0.5, row + 0.5, 1.0 / range}, range});
+      kept.push_back({{col + 0.5, row + 0.5, 1.0 / range}, range, static_cast<int>(i)});
       estimate.passed_pixels.push_back(static_cast<int>(i));
     }
   }
@@ -95,6 +96,7 @@ DrogueCentreEstimate estimate_drogue_centre(const FlashLidarFrame& frame,
   for (const Candidate& c : kept) {
     range_sum += c.range_m;
     points.push_back(c.point);
+    estimate.inlier_pixels.push_back(c.pixel);
   }
   estimate.inliers = static_cast<int>(points.size());
   estimate.mean_range_m = range_sum / static_cast<double>(points.size());

@@ -41,6 +41,9 @@ struct DrogueCentreEstimate {
   double mean_range_m = 0.0;    ///< mean range of the kept pixels, metres (Sec. 3.4 line 14)
   Eigen::Vector3d centre_S_m = Eigen::Vector3d::Zero();  ///< centre in the optical frame, metres
   std::vector<int> passed_pixels;  ///< row-major indices of the pixels that passed line 7
+  /// Row-major indices of the pixels of the final fit (line 15): passed_pixels less the RANSAC
+  /// outliers; `inliers` of them.
+  std::vector<int> inlier_pixels;
 };
 
 /// Runs the estimator on a frame (uses only frame.range_m, intensity_counts, flags, K, distortion).

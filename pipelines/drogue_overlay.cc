@@ -33,8 +33,11 @@ OverlayImage drogue_overlay_image(const FlashLidarFrame& f, const DrogueCentreEs
                             3];
     for (int dx = 0; dx < scale; ++dx, p += 3) p[0] = c[0], p[1] = c[1], p[2] = c[2];
   };
-  std::vector<bool> used(f.size(), false);
-  for (int i : estimate.passed_pixels) used[static_cast<std::size_t>(i)] = true;
+  // 1: passed the threshold but left out of the fit (a RANSAC outlier); 2: used by the fit.
+  std::vector<unsigned char> use(f.size(), 0);
+  for (int i : estimate.passed_pixels) use[static_cast<std::size_t>(i)] = 1;
+  for (int i : estimate.inlier_pixels) use[static_cast<std::size_t>(i)] = 2;
+  const unsigned char outlier_grey[3] = {128, 128, 128};
   for (int row = 0; row < f.height; ++row) {
     for (int col = 0; col < f.width; ++col) {
       const std::size_t i = f.index(row, col);
@@ -44,7 +47,8 @@ OverlayImage drogue_overlay_image(const FlashLidarFrame& f, const DrogueCentreEs
         const auto g = static_cast<unsigned char>(
             std::lround(255.0 * std::sqrt(std::min(1.0, f.intensity_counts[i] / 4095.0))));
         grey[0] = grey[1] = grey[2] = g;
-        if (used[i]) range_colour(f.range_m[i] / kPaletteMaxRangeM, colour);
+        if (use[i] == 2) range_colour(f.range_m[i] / kPaletteMaxRangeM, colour);
+        if (use[i] == 1) std::copy(outlier_grey, outlier_grey + 3, colour);
       }
       fill_pixel(0, row, col, grey);
       fill_pixel(1, row, col, colour);
@@ -56,22 +60,31 @@ OverlayImage drogue_overlay_image(const FlashLidarFrame& f, const DrogueCentreEs
                 &rgb[(static_cast<std::size_t>(row) * scale + dy) * row_bytes]);
   }
   if (estimate.valid) {
-    // Red on the intensity panel (as in the paper); white on the range-coloured one, where
-    // near returns are red themselves.
+    // The fitted circle (Sec. 3.4 line 15) and a short cross at its centre: red on the
+    // intensity panel (as in the paper), white on the range-coloured one, where near returns
+    // are red themselves.
     const unsigned char red[3] = {255, 0, 0}, white[3] = {255, 255, 255};
-    const int arm = 6 * scale;
+    const double cu = estimate.centre_px.x() * scale, cv = estimate.centre_px.y() * scale;
+    const double radius = estimate.radius_px * scale;
+    const double half_width = 0.5 * std::max(1.5, 0.5 * scale);  // line width, image pixels
+    const int arm = 2 * scale;
     for (int panel = 0; panel < 2; ++panel) {
       const int x0 = panel * (panel_w + gap);
-      const int cx = x0 + static_cast<int>(std::lround(estimate.centre_px.x() * scale));
-      const int cy = static_cast<int>(std::lround(estimate.centre_px.y() * scale));
-      auto put_in_panel = [&](int x, int y) {
-        if (x >= x0 && x < x0 + panel_w) put(x, y, panel == 0 ? red : white);
-      };
-      for (int k = -arm; k <= arm; ++k) {
-        for (int t = -1; t <= 1; ++t) {
-          put_in_panel(cx + k, cy + t);
-          put_in_panel(cx + t, cy + k);
+      const unsigned char* colour = panel == 0 ? red : white;
+      const int y_lo = std::max(0, static_cast<int>(std::floor(cv - radius - 2)));
+      const int y_hi = std::min(height - 1, static_cast<int>(std::ceil(cv + radius + 2)));
+      const int x_lo = std::max(0, static_cast<int>(std::floor(cu - radius - 2)));
+      const int x_hi = std::min(panel_w - 1, static_cast<int>(std::ceil(cu + radius + 2)));
+      for (int y = y_lo; y <= y_hi; ++y) {
+        for (int x = x_lo; x <= x_hi; ++x) {
+          const double d = std::hypot(x + 0.5 - cu, y + 0.5 - cv);
+          if (std::abs(d - radius) <= half_width) put(x0 + x, y, colour);
         }
+      }
+      const int cx = static_cast<int>(std::floor(cu)), cy = static_cast<int>(std::floor(cv));
+      for (int k = -arm; k <= arm; ++k) {
+        if (cx + k >= 0 && cx + k < panel_w) put(x0 + cx + k, cy, colour);
+        if (cx >= 0 && cx < panel_w) put(x0 + cx, cy + k, colour);
       }
     }
   }

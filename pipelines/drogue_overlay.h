@@ -1,6 +1,7 @@
 // Overlay picture of one drogue-centre estimate in the style of seed 000 Fig. 14 / 17: the
-// intensity image, the pixels used (colour = range, 0-100 ft palette of Fig. 14d), and a red
-// cross-hair at the estimated centre on both.
+// intensity image with the fitted circle and its centre in red; beside it the pixels of the fit
+// (colour = range, 0-100 ft palette of Fig. 14d), the pixels that passed the threshold but were
+// left out of the fit (RANSAC outliers) in grey, and the circle in white.
 #pragma once
 
 #include <string>
@@ -19,7 +20,10 @@ struct OverlayImage {
 };
 
 /// The overlay's pixels: two panels side by side (4 * scale pixels apart, grey 40 between them),
-/// each the frame scaled up `scale` times (values < 1 are taken as 1).
+/// each the frame scaled up `scale` times (values < 1 are taken as 1). Frame pixel (row, col)
+/// covers image pixels [col * scale, (col + 1) * scale) of its panel; the circle is drawn
+/// where an image pixel's centre lies within max(0.75, scale / 4) pixels of the fitted circle
+/// (radius_px * scale about centre_px * scale), on a valid estimate only.
 OverlayImage drogue_overlay_image(const FlashLidarFrame& frame,
                                   const DrogueCentreEstimate& estimate, int scale = 3);
 

@@ -119,6 +119,9 @@ void FlashLidarSensor::record(const FlashLidarFrame& f) {
 void FlashLidarSensor::write_meta() const {
   const PinholeCamera& k = geometry_.sensor;
   const Eigen::Quaterniond q = mount_.R_BM.normalized();
+  const Eigen::Isometry3d X_BS = optical_pose_in_world(Eigen::Isometry3d::Identity(), mount_);
+  const Eigen::Vector3d p_BS = X_BS.translation();
+  const Eigen::Quaterniond q_BS(X_BS.linear());
   nlohmann::json meta = {
       {"sensor", name_},
       {"type", "flash_lidar"},
@@ -126,13 +129,21 @@ void FlashLidarSensor::write_meta() const {
       {"height", params_.height},
       {"K", {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0}},
       {"distortion", {{"model", "radial_k1_k2"}, {"k1", params_.k1}, {"k2", params_.k2}}},
-      {"X_BS",
+      // Two frames, two names: X_BM is the mount frame M in the body (x along the boresight,
+      // y left, z up), X_BS the optical frame S (x right, y down, z forward) in the body, the
+      // frame of index.csv's X_WS and of the dataset labels.
+      {"X_BM",
        {{"body", params_.mount_entity},
         {"xyz_m", {params_.mount_xyz_m.x(), params_.mount_xyz_m.y(), params_.mount_xyz_m.z()}},
         {"rpy_deg",
          {params_.mount_rpy_deg.x(), params_.mount_rpy_deg.y(), params_.mount_rpy_deg.z()}},
         {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}},
-        {"optical_frame", "x right, y down, z forward; rpy 0 looks along the body +x"}}},
+        {"frame", "mount M: x along the boresight, y left, z up; rpy 0 looks along the body +x"}}},
+      {"X_BS",
+       {{"body", params_.mount_entity},
+        {"xyz_m", {p_BS.x(), p_BS.y(), p_BS.z()}},
+        {"q_wxyz", {q_BS.w(), q_BS.x(), q_BS.y(), q_BS.z()}},
+        {"frame", "optical S: x right, y down, z forward (the frame of X_WS in index.csv)"}}},
       {"pixel_model", "pinhole (seed 000 Eq. 1-2): pixel centres uniform in the image plane"},
       {"units", {{"range", "m"}, {"intensity", "12-bit counts"}, {"no_return", "NaN"}}},
       {"params", yaml_to_json(emit_params(params_))}};

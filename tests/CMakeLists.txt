@@ -38,8 +38,11 @@ vtr_test(motion_profile_test controllers/motion_profile_test.cc LIBS vtr_control
 vtr_test(ground_test_guidance_test controllers/ground_test_guidance_test.cc LIBS vtr_controllers)
 vtr_test(catch_criteria_test pipelines/catch_criteria_test.cc LIBS vtr_pipelines)
 vtr_test(ground_test_pipeline_test pipelines/ground_test_pipeline_test.cc LIBS vtr_test_support)
+vtr_test(drogue_overlay_test pipelines/drogue_overlay_test.cc LIBS vtr_pipelines)
 vtr_test(determinism_test integration/determinism_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(cli_test integration/cli_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(no_source_tree_test integration/no_source_tree_test.cc LIBS vtr_test_support LABELS integration)
+add_dependencies(no_source_tree_test vtr)
 vtr_test(ground_test_test integration/ground_test_test.cc LIBS vtr_test_support LABELS integration)
 add_dependencies(cli_test vtr)
 vtr_test(bad_input_catalogue_test integration/bad_input_catalogue_test.cc LIBS vtr_test_support
@@ -95,6 +98,7 @@ add_dependencies(report_test vtr)
 vtr_test(dataset_test integration/dataset_test.cc LIBS vtr_test_support LABELS "integration;render")
 add_dependencies(dataset_test vtr)
 vtr_test(progress_meter_test engine/sweep/progress_meter_test.cc LIBS vtr_sweep)
+vtr_test(dataset_card_test engine/dataset/dataset_card_test.cc LIBS vtr_dataset)
 
 # Airborne probe and drogue (issue 6).
 vtr_test(hose_aero_test models/hose_aero_test.cc LIBS vtr_models)
@@ -141,6 +145,11 @@ vtr_test(warning_log_test engine/warning_log_test.cc LIBS vtr_engine)
 
 # Parameters and vtr describe (issue 14).
 vtr_test(params_test engine/params_test.cc LIBS vtr_test_support)
+vtr_test(runner_test engine/runner_test.cc LIBS vtr_test_support)
+vtr_test(shipped_files_test engine/shipped_files_test.cc LIBS vtr_test_support)
+vtr_test(shipped_scenarios_test engine/shipped_scenarios_test.cc LIBS vtr_test_support)
+vtr_test(progress_bar_test apps/progress_bar_test.cc)
+target_sources(progress_bar_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/progress_bar.cc)
 vtr_test(describe_command_test apps/describe_command_test.cc LIBS vtr_test_support LABELS integration)
 target_sources(describe_command_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/describe_command.cc
                                              ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)

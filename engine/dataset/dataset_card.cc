@@ -18,6 +18,41 @@ std::vector<std::string> contiguous_splits(std::uint64_t count,
   return out;
 }
 
+std::string distribution_text(const AxisDistribution& d) {
+  std::string text;
+  if (d.kind == AxisDistribution::Kind::kUniform)
+    return "uniform [" + format_number(d.a) + ", " + format_number(d.b) + ")";
+  if (d.kind == AxisDistribution::Kind::kNormal)
+    return "normal, mean " + format_number(d.a) + ", sigma " + format_number(d.b);
+  text = "choice of";
+  for (const std::string& c : d.choices) text += " `" + c + "`";
+  return text;
+}
+
+void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
+                            const std::vector<RandomAxis>& axes) {
+  for (const RandomAxis& axis : axes) {
+    if (axis.path.compare(0, prefix.size(), prefix) != 0) continue;
+    nlohmann::json* at = &params;
+    std::stringstream rest(axis.path.substr(prefix.size()));
+    std::string part;
+    bool found = true;
+    while (found && std::getline(rest, part, '.')) {
+      if (at->is_object() && at->contains(part)) {
+        at = &(*at)[part];
+      } else if (at->is_array() && !part.empty() &&
+                 part.find_first_not_of("0123456789") == std::string::npos && part.size() < 10 &&
+                 std::stoul(part) < at->size()) {
+        at = &(*at)[std::stoul(part)];
+      } else {
+        found = false;
+      }
+    }
+    if (found && at != &params)
+      *at = "randomised per episode: " + distribution_text(axis.distribution);
+  }
+}
+
 std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& writer_section) {
   std::ostringstream md;
   md << "# Dataset: " << r.info.scenario << "\n\n"
@@ -55,17 +90,7 @@ std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& wri
           "the values are in `samples.csv` and each `_labels.json`):\n\n| path | distribution |\n"
           "|---|---|\n";
     for (const RandomAxis& axis : r.randomised) {
-      const AxisDistribution& d = axis.distribution;
-      md << "| `" << axis.path << "` | ";
-      if (d.kind == AxisDistribution::Kind::kUniform)
-        md << "uniform [" << format_number(d.a) << ", " << format_number(d.b) << ")";
-      else if (d.kind == AxisDistribution::Kind::kNormal)
-        md << "normal, mean " << format_number(d.a) << ", sigma " << format_number(d.b);
-      else {
-        md << "choice of";
-        for (const std::string& c : d.choices) md << " `" << c << "`";
-      }
-      md << " |\n";
+      md << "| `" << axis.path << "` | " << distribution_text(axis.distribution) << " |\n";
     }
     md << "\n";
   }

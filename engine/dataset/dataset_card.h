@@ -1,6 +1,8 @@
 // The dataset card (README.md) and the train/val/test split of a generated dataset.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +29,17 @@ struct DatasetRecipe {
 /// Markdown text of the card: scenario, seed, sensor parameters, units, frames, file layout
 /// (`writer_section` from the writer), randomisation and splits.
 std::string dataset_card_markdown(const DatasetRecipe& recipe, const std::string& writer_section);
+
+/// "uniform [0.8, 1.3)", "normal, mean 0, sigma 0.1", "choice of `0` `0.1`": one axis's
+/// distribution as the card writes it.
+std::string distribution_text(const AxisDistribution& distribution);
+
+/// Replaces, in `params` (a sensor's resolved parameters as JSON), the base value of every key
+/// that an axis randomises (axis path = `prefix` + key path, e.g. "sensors.lidar." +
+/// "noise.range_sigma_m") by "randomised per episode: " + its distribution, so that the card
+/// does not list a value that no episode used. Paths that do not lead to a value are left alone.
+void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
+                            const std::vector<RandomAxis>& axes);
 
 /// Split of `count` units into contiguous train / val / test blocks by `fractions` (summing to
 /// 1): unit i gets "train", "val" or "test".

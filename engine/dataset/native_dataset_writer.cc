@@ -7,6 +7,7 @@
 #include "engine/array_io.h"
 #include "engine/csv_table.h"
 #include "engine/number_format.h"
+#include "engine/yaml_json.h"
 
 namespace vtr {
 namespace {
@@ -46,7 +47,8 @@ nlohmann::json NativeDatasetWriter::labels_json(const DatasetSample& s) {
     objects.push_back(j);
   }
   nlohmann::json randomised = nlohmann::json::object();
-  for (const auto& [path, value] : s.randomised) randomised[path] = value;
+  // Each drawn value as its JSON kind (0.05 a number, fov30 a string), as written in the YAML.
+  for (const auto& [path, value] : s.randomised) randomised[path] = yaml_text_to_json(value);
   return {{"sample", s.index},
           {"episode", s.episode},
           {"seed", s.seed},

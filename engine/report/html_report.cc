@@ -1,5 +1,6 @@
 #include "engine/report/html_report.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -99,10 +100,14 @@ void HtmlReport::paragraph(const std::string& text) {
 }
 
 void HtmlReport::figure(const std::string& png_path, const std::string& caption,
-                        const std::string& svg_name) {
+                        const std::string& svg_path) {
   body_ += "<figure><img alt=\"" + html_escape(caption) + "\" src=\"data:image/png;base64," +
            base64_encode(read_bytes(png_path)) + "\"><figcaption>" + html_escape(caption);
-  if (!svg_name.empty()) body_ += " (<a href=\"" + html_escape(svg_name) + "\">SVG</a>)";
+  if (!svg_path.empty()) {
+    const std::string name = std::filesystem::path(svg_path).filename().string();
+    body_ += " (<a download=\"" + html_escape(name) + "\" href=\"data:image/svg+xml;base64," +
+             base64_encode(read_bytes(svg_path)) + "\">SVG</a>)";
+  }
   body_ += "</figcaption></figure>\n";
 }
 

@@ -17,10 +17,11 @@ class HtmlReport {
   void heading(const std::string& text);
   /// A paragraph of plain text (escaped).
   void paragraph(const std::string& text);
-  /// A figure from a PNG file, with a caption and a link to its SVG twin when given.
-  /// Throws std::runtime_error when the PNG cannot be read.
+  /// A figure from a PNG file, with a caption and, when `svg_path` is given, a link that saves
+  /// its SVG twin: the SVG is embedded (a data: URI with a download name), so the link works in
+  /// a report.html sent on its own. Throws std::runtime_error when a file cannot be read.
   void figure(const std::string& png_path, const std::string& caption,
-              const std::string& svg_name = "");
+              const std::string& svg_path = "");
   /// A row of PNG images (e.g. LiDAR overlay frames), each with a short caption.
   void image_strip(const std::vector<std::string>& png_paths,
                    const std::vector<std::string>& captions);

@@ -6,7 +6,7 @@ void add_line_figure(HtmlReport& report, const LinePlot& plot, const std::string
                      const std::string& name, const std::string& caption) {
   write_line_plot(plot, fig_dir + "/" + name + ".svg");
   write_line_plot(plot, fig_dir + "/" + name + ".png");
-  report.figure(fig_dir + "/" + name + ".png", caption, "report/" + name + ".svg");
+  report.figure(fig_dir + "/" + name + ".png", caption, fig_dir + "/" + name + ".svg");
 }
 
 }  // namespace vtr

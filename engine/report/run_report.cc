@@ -199,8 +199,9 @@ void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
     captions.push_back(fs::path(overlays[i]).filename().string());
   }
   report.paragraph(
-      "Intensity with the pixels that passed the threshold, the fitted circle and "
-      "the estimated centre (seed 000 Fig. 14 and 17), " +
+      "Left: intensity with the fitted circle and its centre in red. Right: the pixels of the "
+      "fit coloured by range, those that passed the threshold but were left out of the fit in "
+      "grey, the circle in white (seed 000 Fig. 14 and 17); " +
       std::to_string(n) + " of " + std::to_string(overlays.size()) + " recorded frames.");
   report.image_strip(chosen, captions);
 }

@@ -177,7 +177,7 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
     report.figure(
         fig_dir + "/success_heat_map.png",
         "Share of runs with " + success_text + " in each cell, over every other axis and seed",
-        "report/success_heat_map.svg");
+        fig_dir + "/success_heat_map.svg");
     report.table(cells, true);
   }
 

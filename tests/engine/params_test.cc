@@ -520,9 +520,7 @@ TEST(ParamsOfEveryType, EveryResolvedKeyOfTheShippedScenariosIsDescribed) {
   ASSERT_FALSE(shipped_scenarios().empty());
   for (const auto& shipped : shipped_scenarios()) {
     SCOPED_TRACE(shipped.name);
-    const std::string base_dir = std::filesystem::path(shipped.source_path).parent_path().string();
-    const Scenario scenario =
-        load_scenario_text(shipped.text, shipped.source_path, base_dir, {}, extensions);
+    const Scenario scenario = load_shipped_scenario(shipped, {}, extensions);
     for (const auto& entity : scenario.entities) {
       if (entity.model.empty()) continue;
       types_seen.insert(entity.model);

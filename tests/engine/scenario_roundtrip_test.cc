@@ -51,9 +51,7 @@ class RoundTrip : public ::testing::TestWithParam<std::string> {};
 TEST_P(RoundTrip, ResolvedYamlIsAFixedPoint) {
   const ShippedScenario* shipped = find_shipped_scenario(GetParam());
   ASSERT_NE(shipped, nullptr);
-  const std::string base = std::string(VTR_SOURCE_DIR) + "/scenarios";
-  const Scenario original =
-      load_scenario_text(shipped->text, shipped->source_path, base, {}, test::extensions());
+  const Scenario original = load_shipped_scenario(*shipped, {}, test::extensions());
   const std::string first = write_scenario_yaml(original);
   const Scenario reloaded =
       load_scenario_text(first, "resolved.yaml", "/nonexistent", {}, test::extensions());

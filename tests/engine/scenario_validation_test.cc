@@ -35,6 +35,27 @@ TEST(ScenarioValidation, MinimalScenarioLoadsWithDefaults) {
   EXPECT_EQ(s.truth_stride_steps(), 10);
 }
 
+TEST(ScenarioValidation, DrydenTurbulenceWithoutAMeanAirspeedIsRefusedBeforeTheRun) {
+  // Taylor's frozen field needs a mean airspeed: no wind and no tanker is a validation error at
+  // the model key (it used to fail the run at its first step, exit 1).
+  expect_error("name: t\nenvironment:\n  turbulence: {model: dryden, severity: light}\n",
+               "test.yaml:3:23: environment.turbulence.model: ",
+               "Dryden turbulence is carried by the mean airspeed, which is 0 m/s here");
+  expect_error(
+      "name: t\nenvironment:\n  wind: {velocity_mps: [0.05, 0, 0]}\n"
+      "  turbulence: {model: dryden}\n",
+      "test.yaml:4:23: environment.turbulence.model: ", "which is 0.05 m/s here");
+  // A steady wind carries it, and so does a tanker flying the world frame.
+  EXPECT_EQ(test::load_error("name: t\nenvironment:\n  wind: {velocity_mps: [5, 0, 0]}\n"
+                             "  turbulence: {model: dryden}\n"),
+            "");
+  EXPECT_EQ(test::load_error("name: t\nenvironment:\n  turbulence: {model: dryden}\n"
+                             "entities:\n  - name: tanker\n    model: tanker\n"
+                             "    params: {airspeed_mps: 120}\n"),
+            "");
+  EXPECT_EQ(test::load_error("name: t\nenvironment:\n  turbulence: {model: none}\n"), "");
+}
+
 TEST(ScenarioValidation, FogVisibilityBecomesExtinction) {
   const Scenario s =
       test::load_text("name: f\nenvironment: {atmosphere: {fog_visibility_m: 200}}\n");

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "engine/config_node.h"
 #include "engine/input_error.h"
 
@@ -79,8 +82,8 @@ TEST(YamlChecks, AQuotedStringWithoutItsClosingQuoteIsFoundAtItsOpening) {
   EXPECT_NE(parse_error("\xC3\xA9: \"x\n").find("f.yaml:1:5: unterminated"), std::string::npos);
 }
 
-TEST(YamlChecks, AliasesThatExpandPastTheBudgetAreRefusedNotWalked) {
-  // Each level lists the one before it ten times: level k expands to about 10^k nodes.
+// Each level lists the one before it ten times: level k expands to about 10^k nodes (k <= 9).
+std::string alias_bomb() {
   std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int k = 1; k <= 9; ++k) {
     const std::string prev = "*a" + std::to_string(k - 1);
@@ -88,12 +91,73 @@ TEST(YamlChecks, AliasesThatExpandPastTheBudgetAreRefusedNotWalked) {
     for (int i = 1; i < 10; ++i) bomb += ", " + prev;
     bomb += "]\n";
   }
+  return bomb;
+}
+
+TEST(YamlChecks, AliasesThatExpandPastTheBudgetAreRefusedNotWalked) {
+  const std::string bomb = alias_bomb();
   EXPECT_NE(parse_error(bomb, 100000).find("the document expands to more than 100000 nodes"),
             std::string::npos);
   // The budget counts every use: the map, 4 keys, 4 uses of the list and 4 x 10 items: 49.
   const std::string four_uses = "a: &l [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: *l\nc: *l\nd: *l\n";
   EXPECT_EQ(parse_error(four_uses, 49), "");
   EXPECT_NE(parse_error(four_uses, 48), "");
+}
+
+std::string expansion_error(const std::string& text, std::size_t max_nodes) {
+  try {
+    check_alias_expansion(text, "f.yaml", max_nodes);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The smallest budget that `passes` accepts (it is monotone in the budget).
+template <class Passes>
+std::size_t smallest_budget(Passes passes) {
+  std::size_t low = 1, high = 1;
+  while (!passes(high)) high *= 2;
+  while (low < high) {
+    const std::size_t mid = (low + high) / 2;
+    if (passes(mid)) {
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  return low;
+}
+
+TEST(YamlChecks, TheEventCountIsTheSizeOfTheWalkedTree) {
+  // The tree walk of check_yaml_tree is the reference: both must find the same expanded size.
+  const std::vector<std::string> documents = {
+      "a: &l [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: *l\nc: *l\nd: *l\n", "x: 1\n",
+      "base: &b {p: [0, 0, 1], q: {w: 1, x: 0}}\nlist:\n  - *b\n  - {copy: *b, s: &s str}\n"
+      "  - [*s, *s, ~]\n",
+      "k: &k key\nother: *k\nnested: &n [[1, [2, [3, &t three]]], *t]\nagain: [*n, *n]\n",
+      "- &e {}\n- *e\n- &f []\n- [*f, *e]\n"};
+  for (const std::string& text : documents) {
+    SCOPED_TRACE(text);
+    const std::size_t walked =
+        smallest_budget([&](std::size_t n) { return parse_error(text, n).empty(); });
+    const std::size_t counted =
+        smallest_budget([&](std::size_t n) { return expansion_error(text, n).empty(); });
+    EXPECT_EQ(counted, walked);
+  }
+}
+
+TEST(YamlChecks, AnAliasBombIsRefusedAtTheAliasThatCrossesTheBudget) {
+  const std::string four_uses = "a: &l [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: *l\nc: *l\nd: *l\n";
+  EXPECT_EQ(expansion_error(four_uses, 49), "");
+  EXPECT_EQ(expansion_error(four_uses, 48).rfind("f.yaml:4:4: ", 0), 0u)
+      << expansion_error(four_uses, 48);
+  // Nine levels of ten uses each: about 10^10 nodes, refused at the full budget after one pass.
+  const std::string bomb = alias_bomb();
+  EXPECT_NE(expansion_error(bomb, kMaxYamlNodes)
+                .find("the document expands to more than " + std::to_string(kMaxYamlNodes)),
+            std::string::npos);
+  EXPECT_EQ(expansion_error("a: [unclosed\n", 10), "");  // a syntax error is the loader's
 }
 
 TEST(YamlChecks, ParseYamlTextRunsEveryCheckAndRefusesASecondDocument) {

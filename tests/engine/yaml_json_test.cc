@@ -64,6 +64,33 @@ TEST(YamlJson, NonNumericScalarsStayStrings) {
   EXPECT_EQ(j[5], "");
 }
 
+TEST(YamlJson, IntegersStayIntegersAndFloatsStayFloats) {
+  // meta.json used to write a resolution of [128.0, 128.0] (issue 15).
+  const nlohmann::json j = convert("[128, -4, +7, 9223372036854775807, 128.0, 1e3]");
+  ASSERT_EQ(j.size(), 6u);
+  EXPECT_EQ(j.dump(), "[128,-4,7,9223372036854775807,128.0,1000.0]");
+  EXPECT_TRUE(j[0].is_number_integer());
+  EXPECT_TRUE(j[4].is_number_float());
+  // Past 64 bits an integer is still a number (a floating-point one), not text.
+  const nlohmann::json big = convert("[9223372036854775808]");
+  EXPECT_TRUE(big[0].is_number_float());
+  EXPECT_EQ(big[0].get<double>(), 9223372036854775808.0);
+}
+
+TEST(YamlJson, QuotedScalarsStayStrings) {
+  const nlohmann::json j = convert(R"(['128', "true", '1.5', plain])");
+  EXPECT_EQ(j.dump(), R"(["128","true","1.5","plain"])");
+}
+
+TEST(YamlJson, YamlTextBecomesItsJsonKind) {
+  EXPECT_EQ(yaml_text_to_json("0.05").dump(), "0.05");
+  EXPECT_EQ(yaml_text_to_json("12").dump(), "12");
+  EXPECT_EQ(yaml_text_to_json("[1, 2.5]").dump(), "[1,2.5]");
+  EXPECT_EQ(yaml_text_to_json("fov30").dump(), R"("fov30")");
+  EXPECT_EQ(yaml_text_to_json("true").dump(), "true");
+  EXPECT_EQ(yaml_text_to_json("[unclosed").dump(), R"("[unclosed")");  // not YAML: the text
+}
+
 TEST(YamlJson, EmptyContainersStayContainers) {
   const nlohmann::json j = convert("{m: {}, s: []}");
   EXPECT_TRUE(j["m"].is_object());

@@ -173,8 +173,12 @@ TEST(Dataset, RandomisesEveryEpisodeThroughSweepAxes) {
     const std::string sigma = index.text("sensors.lidar.noise.range_sigma_m")[s];
     EXPECT_TRUE(sigma == "0" || sigma == "0.1") << sigma;
     const nlohmann::json l = labels(dir, s);
-    EXPECT_EQ(l["randomised"]["entities.drogue.pose.xyz_m.2"],
-              index.text("entities.drogue.pose.xyz_m.2")[s]);
+    // The labels hold the drawn values as numbers (they used to be strings), equal to the CSV's.
+    ASSERT_TRUE(l["randomised"]["entities.drogue.pose.xyz_m.2"].is_number_float());
+    EXPECT_EQ(l["randomised"]["entities.drogue.pose.xyz_m.2"].get<double>(), z[s]);
+    ASSERT_TRUE(l["randomised"]["sensors.lidar.noise.range_sigma_m"].is_number());
+    EXPECT_EQ(l["randomised"]["sensors.lidar.noise.range_sigma_m"].get<double>(),
+              sigma == "0" ? 0.0 : 0.1);
     // The episode ran with the drawn height: the drogue's start z in its resolved scenario.
     char episode[32];
     std::snprintf(episode, sizeof episode, "/episodes/%04d", s);
@@ -182,9 +186,12 @@ TEST(Dataset, RandomisesEveryEpisodeThroughSweepAxes) {
     EXPECT_NE(resolved.find(index.text("entities.drogue.pose.xyz_m.2")[s].substr(0, 8)),
               std::string::npos);
   }
-  EXPECT_NE(test::read_file(dir + "/README.md")
-                .find("`entities.drogue.pose.xyz_m.2` | uniform [0.8, 1.3)"),
-            std::string::npos);
+  const std::string card = test::read_file(dir + "/README.md");
+  EXPECT_NE(card.find("`entities.drogue.pose.xyz_m.2` | uniform [0.8, 1.3)"), std::string::npos);
+  // The card's sensor parameters say that the noise was drawn, not the scenario's base value.
+  EXPECT_NE(card.find(R"("range_sigma_m": "randomised per episode: choice of `0` `0.1`")"),
+            std::string::npos)
+      << card;
 }
 
 TEST(Dataset, DrogueOnTheImageEdgeIsHalfVisible) {

@@ -70,6 +70,16 @@ TEST(Report, RunReportHasEveryFigureAndShowsOfflineInChromium) {
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(count_of(html, "src=\"data:image/png;base64,"), count_of(html, "<img "));
+  // The SVG links work in a report.html sent on its own: each SVG is embedded, nothing links to a
+  // file beside the report.
+  std::size_t svg_files = 0;
+  for (const auto& entry : fs::directory_iterator(dir + "/run/report"))
+    svg_files += entry.path().extension() == ".svg" ? 1 : 0;
+  EXPECT_GE(svg_files, 5u);
+  EXPECT_EQ(count_of(html, ">SVG</a>"), svg_files);
+  EXPECT_EQ(count_of(html, "href=\"data:image/svg+xml;base64,"), svg_files);
+  EXPECT_EQ(count_of(html, "href=\""), count_of(html, "href=\"data:") + count_of(html, "href=\"#"));
+  EXPECT_NE(html.find("download=\"trajectories_top.svg\""), std::string::npos);
   // 12 s at 25 Hz, every 50th frame recorded with its overlay: frames 0, 50, ..., 300.
   EXPECT_EQ(count_of(html, "_overlay.png</figcaption>"), 7u);
   EXPECT_NE(html.find("metrics.outcome"), std::string::npos);

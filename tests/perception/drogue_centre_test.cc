@@ -77,6 +77,20 @@ TEST(DrogueCentre, RansacRejectsBrightOutliersAndOutagesDoNotMatter) {
   EXPECT_GT((plain.centre_px - Eigen::Vector2d(60, 70)).norm(), 5.0);  // the clutter drags it off
   EXPECT_LT((e.centre_px - Eigen::Vector2d(60, 70)).norm(), 0.3);
   EXPECT_NEAR(e.mean_range_m, 10.0, 1e-6);
+  // The fit's pixels are the ring's: every clutter pixel passed the threshold and was dropped.
+  EXPECT_EQ(static_cast<int>(e.inlier_pixels.size()), e.inliers);
+  EXPECT_EQ(e.pixels_passed, static_cast<int>(e.passed_pixels.size()));
+  int ring = 0, clutter = 0;
+  for (int i : e.inlier_pixels) {
+    const int row = i / 128, col = i % 128;
+    const double d = std::hypot(col + 0.5 - 60.0, row + 0.5 - 70.0);
+    ring += (d >= 9.0 && d <= 11.0) ? 1 : 0;
+    clutter += (row >= 5 && row < 15 && col >= 100 && col < 110) ? 1 : 0;
+  }
+  EXPECT_EQ(clutter, 0);
+  EXPECT_EQ(ring, e.inliers);
+  EXPECT_EQ(plain.inliers, plain.pixels_passed);  // without RANSAC every passed pixel is used
+  EXPECT_EQ(plain.inlier_pixels, plain.passed_pixels);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -70,6 +71,19 @@ TEST(FlashLidarSensor, RecordsFramesThatMatchThePlateGeometry) {
   EXPECT_EQ(meta["height"], 32);
   const double fx = meta["K"][0], cx = meta["K"][2], fy = meta["K"][4], cy = meta["K"][5];
   EXPECT_NEAR(fx, 64 / std::tan(7.5 * M_PI / 180), 1e-9);
+  // Whole numbers are JSON integers (they used to be written 128.0).
+  EXPECT_EQ(meta["params"]["resolution"].dump(), "[128,32]");
+  // X_BM is the mount frame, X_BS the optical frame (x right, y down, z forward), both in the
+  // rig's body frame: with rpy 0 the optical axes are -y, -z and +x of the body.
+  EXPECT_EQ(meta["X_BM"]["xyz_m"].dump(), "[0.06,0.0,0.0]");
+  EXPECT_EQ(meta["X_BM"]["q_wxyz"].dump(), "[1.0,0.0,0.0,0.0]");
+  EXPECT_EQ(meta["X_BS"]["xyz_m"].dump(), "[0.06,0.0,0.0]");
+  const auto q_BS = meta["X_BS"]["q_wxyz"].get<std::vector<double>>();
+  const Eigen::Matrix3d R_BS =
+      Eigen::Quaterniond(q_BS[0], q_BS[1], q_BS[2], q_BS[3]).toRotationMatrix();
+  Eigen::Matrix3d expected_R_BS;
+  expected_R_BS << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // columns: S's x, y, z in the body
+  EXPECT_LT((R_BS - expected_R_BS).norm(), 1e-12) << R_BS;
   std::vector<float> range;
   int rows = 0, cols = 0;
   ASSERT_TRUE(parse_npy_float32(test::read_file(frames + "000001_range.npy"), range, rows, cols));
