@@ -298,9 +298,29 @@ std::string read_input_file(const std::string& path, const std::string& what) {
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
   check_utf8(text, file);
-  std::vector<YAML::Node> documents;
+  // The documents are counted from the parser's events, not by YAML::LoadAll, which never returns
+  // on some inputs (engine/yaml_checks.h); the alias budget is checked in the same pass.
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    const YamlDocuments documents = scan_yaml_events(text, file);
+    if (documents.stalled) {
+      SourceLocation loc;
+      loc.file = file;
+      loc.line = documents.stall.line + 1;
+      loc.column = documents.stall.column + 1;
+      throw InputError(loc, "",
+                       "YAML syntax error: the text cannot be read past this point (a ',' or "
+                       "another flow indicator outside [ ] or { }?)");
+    }
+    if (documents.count > 1) {
+      SourceLocation loc;
+      loc.file = file;
+      loc.line = documents.second_root.line + 1;
+      loc.column = documents.second_root.column + 1;
+      throw InputError(loc, "",
+                       "a second YAML document starts here (after '---'); a vtr file holds one");
+    }
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     SourceLocation loc;
     loc.file = file;
@@ -310,18 +330,8 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
     }
     throw InputError(loc, "", "YAML syntax error: " + e.msg);
   }
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    SourceLocation loc;
-    loc.file = file;
-    loc.line = documents[1].Mark().line + 1;
-    loc.column = documents[1].Mark().column + 1;
-    throw InputError(loc, "",
-                     "a second YAML document starts here (after '---'); a vtr file holds one");
-  }
-  check_alias_expansion(text, file);
-  check_yaml_tree(documents.front(), text, file);
-  return documents.front();
+  check_yaml_tree(root, text, file);
+  return root;
 }
 
 }  // namespace vtr

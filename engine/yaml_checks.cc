@@ -78,8 +78,18 @@ class ExpansionCounter final : public YAML::EventHandler {
  public:
   ExpansionCounter(const std::string& file, std::size_t max_nodes)
       : file_(file), max_nodes_(max_nodes) {}
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (documents_started_ > 0 && mark.pos <= document_start_.pos) {
+      documents_.stalled = true;  // no progress since the last document: ignore its events
+      documents_.stall = mark;
+    }
+    ++documents_started_;
+    document_start_ = mark;
+    document_has_node_ = false;
+  }
+  void OnDocumentEnd() override {
+    if (!documents_.stalled && document_has_node_ && documents_.count < 2) ++documents_.count;
+  }
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto found = sizes_.find(anchor);
@@ -100,13 +110,22 @@ class ExpansionCounter final : public YAML::EventHandler {
   }
   void OnMapEnd() override { end(); }
 
- private:
   struct Open {
     std::size_t size;  // expanded nodes of this collection so far, itself included
     YAML::anchor_t anchor;
   };
-  // Adds n expanded nodes to the document and to every open collection.
+  /// The documents seen so far.
+  const YamlDocuments& documents() const { return documents_; }
+
+ private:
+  // Adds n expanded nodes to the document and to every open collection; the first node of a
+  // document is where it is said to start.
   void add(const YAML::Mark& mark, std::size_t n) {
+    if (documents_.stalled) return;
+    if (!document_has_node_) {
+      document_has_node_ = true;
+      if (documents_.count == 1) documents_.second_root = mark;
+    }
     total_ = std::min(total_ + n, max_nodes_ + 1);
     if (!open_.empty()) open_.back().size = std::min(open_.back().size + n, max_nodes_ + 1);
     if (total_ > max_nodes_) {
@@ -136,21 +155,23 @@ class ExpansionCounter final : public YAML::EventHandler {
   std::size_t total_ = 0;
   std::vector<Open> open_;
   std::unordered_map<YAML::anchor_t, std::size_t> sizes_;
+  YamlDocuments documents_;
+  YAML::Mark document_start_ = YAML::Mark::null_mark();
+  int documents_started_ = 0;
+  bool document_has_node_ = false;
 };
 
 }  // namespace
 
-void check_alias_expansion(const std::string& text, const std::string& file,
-                           std::size_t max_nodes) {
+YamlDocuments scan_yaml_events(const std::string& text, const std::string& file,
+                               std::size_t max_nodes) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   ExpansionCounter counter(file, max_nodes);
-  try {
-    while (parser.HandleNextDocument(counter)) {
-    }
-  } catch (const YAML::Exception&) {
-    // A syntax error: the loader reports it, with its own message.
+  while (counter.documents().count < 2 && !counter.documents().stalled &&
+         parser.HandleNextDocument(counter)) {
   }
+  return counter.documents();
 }
 
 void check_utf8(const std::string& text, const std::string& file) {

@@ -7,8 +7,8 @@
 #   bootstrap.sh bench                     -> installs (with the MuJoCo peer) and builds; bench/run
 #   bootstrap.sh fuzz                      -> installs (with clang and libFuzzer) and builds the
 #                                            preset fuzz; scripts/fuzz_smoke.sh runs the targets
-# Environment: VTR_BUILD_DIR (default build), VTR_PRESET (default release; "asan" for ASan+UBSan;
-# "fuzz" for mode fuzz).
+# Environment: VTR_BUILD_DIR (default build/PRESET), VTR_PRESET (default release; "asan" for
+# ASan+UBSan with clang, which also builds the fuzz targets; "fuzz" for mode fuzz).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -24,8 +24,11 @@ packages=(
 if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation libmujoco-dev); fi
 # bench/run: the MuJoCo renderer is the peer that the rendering benchmarks compare against.
 if [ "${1:-build}" = bench ]; then packages+=(libmujoco-dev); fi
-# tests/fuzz: libFuzzer and the sanitizer runtimes come with Debian's clang 14.
-if [ "${1:-build}" = fuzz ]; then packages+=(clang libclang-rt-14-dev); fi
+# tests/fuzz: libFuzzer and the sanitizer runtimes come with Debian's clang 14. The asan preset is
+# clang too: its one build serves the sanitizer suite and the fuzz targets (.ci/run).
+if [ "${1:-build}" = fuzz ] || [ "${VTR_PRESET:-}" = asan ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

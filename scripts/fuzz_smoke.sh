@@ -3,13 +3,14 @@
 # and libclang-rt-14-dev through `bootstrap.sh fuzz` when missing), writes their seed corpora from
 # the shipped files and the test data, and runs every target for a while. Exits non-zero when a
 # target finds anything (crash, sanitizer report, leak, hang, out-of-memory); the input that did it
-# is left in build/fuzz/findings/TARGET/ -- minimise it (TARGET -minimize_crash=1 ...) and add it
+# is left in BUILD/findings/TARGET/ -- minimise it (TARGET -minimize_crash=1 ...) and add it
 # to tests/data/fuzz/TARGET/, which the normal suite replays (ctest -L fuzz-regression).
 #
 #   scripts/fuzz_smoke.sh [SECONDS [TARGET...]]
 # Environment: FUZZ_SECONDS (default 30 per target), FUZZ_JOBS (targets at once, default 2),
 # FUZZ_TIMEOUT_S (one input's limit, default 10), FUZZ_RSS_MB (default 2048),
-# FUZZ_SKIP_BUILD=1 (use build/fuzz as it is).
+# FUZZ_SKIP_BUILD=1 (use the build folder as it is), FUZZ_BUILD_DIR (default build/fuzz; any build
+# configured with VTR_BUILD_FUZZ=ON, e.g. build/asan, which .ci/run uses).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -21,7 +22,7 @@ if ((${#targets[@]} == 0)); then
   targets=(fuzz_scenario fuzz_sweep fuzz_mesh fuzz_peregrine fuzz_collect)
 fi
 jobs=${FUZZ_JOBS:-2}
-build_dir=build/fuzz
+build_dir=${FUZZ_BUILD_DIR:-build/fuzz}
 
 start=$(date +%s)
 if [ "${FUZZ_SKIP_BUILD:-0}" != 1 ]; then
@@ -89,7 +90,7 @@ done
 echo "fuzz: build $((built - start)) s, fuzzing $(($(date +%s) - built)) s"
 if ((${#failed[@]})); then
   for t in "${failed[@]}"; do
-    echo "fuzz: $t FOUND SOMETHING (build/fuzz/findings/$t.log):" >&2
+    echo "fuzz: $t FOUND SOMETHING ($build_dir/findings/$t.log):" >&2
     grep -E 'ERROR: |SUMMARY: |fuzz: |Test unit written' "$build_dir/findings/$t.log" | head -20 >&2 || true
   done
   echo "fuzz: $((${#targets[@]} - ${#failed[@]})) passed, ${#failed[@]} failed"

@@ -106,7 +106,7 @@ TEST(YamlChecks, AliasesThatExpandPastTheBudgetAreRefusedNotWalked) {
 
 std::string expansion_error(const std::string& text, std::size_t max_nodes) {
   try {
-    check_alias_expansion(text, "f.yaml", max_nodes);
+    scan_yaml_events(text, "f.yaml", max_nodes);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -157,7 +157,26 @@ TEST(YamlChecks, AnAliasBombIsRefusedAtTheAliasThatCrossesTheBudget) {
   EXPECT_NE(expansion_error(bomb, kMaxYamlNodes)
                 .find("the document expands to more than " + std::to_string(kMaxYamlNodes)),
             std::string::npos);
-  EXPECT_EQ(expansion_error("a: [unclosed\n", 10), "");  // a syntax error is the loader's
+}
+
+TEST(YamlChecks, DocumentsAreCountedAndAStrayCommaDoesNotLoopForever) {
+  EXPECT_EQ(scan_yaml_events("a: 1\n", "f.yaml").count, 1);
+  EXPECT_EQ(scan_yaml_events("", "f.yaml").count, 0);
+  EXPECT_EQ(scan_yaml_events("# only a comment\n", "f.yaml").count, 0);
+  const YamlDocuments two = scan_yaml_events("a: 1\n---\nb: 2\n---\nc: 3\n", "f.yaml");
+  EXPECT_EQ(two.count, 2);  // counting stops at the second
+  EXPECT_EQ(two.second_root.line, 2);
+  EXPECT_EQ(two.second_root.column, 0);
+  // yaml-cpp 0.7 repeats an empty document at offset 0 forever here (found by fuzz_scenario);
+  // YAML::LoadAll never returns. The scan stops and says where.
+  for (const char* text : {",1ngt", ", a"}) {
+    SCOPED_TRACE(text);
+    const YamlDocuments stray = scan_yaml_events(text, "f.yaml");
+    EXPECT_TRUE(stray.stalled);
+    EXPECT_LE(stray.count, 1);
+  }
+  EXPECT_FALSE(scan_yaml_events("a: 1\n---\nb: 2\n", "f.yaml").stalled);
+  EXPECT_THROW(scan_yaml_events("a: [unclosed\n", "f.yaml"), YAML::Exception);  // the caller's
 }
 
 TEST(YamlChecks, ParseYamlTextRunsEveryCheckAndRefusesASecondDocument) {

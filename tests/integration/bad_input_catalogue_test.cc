@@ -212,6 +212,11 @@ std::vector<BadInput> yaml_rows() {
        2,
        "the document expands to more than 20000000 nodes"},
       {"a list at the top", {{"s.yaml", "- name: x\n"}}, "validate s.yaml", 2, "s.yaml:1:1:"},
+      {"a stray comma before any node (yaml-cpp's LoadAll never returned)",
+       {{"s.yaml", ",1ngt"}},
+       "validate s.yaml",
+       2,
+       "s.yaml:1:1: YAML syntax error: the text cannot be read past this point"},
       {"an unknown top-level key",
        {{"s.yaml", kBase + "phisics: {dt_s: 0.01}\n"}},
        "validate s.yaml",
@@ -228,6 +233,18 @@ std::vector<BadInput> yaml_rows() {
 
 std::vector<BadInput> values_rows() {
   return {
+      {"Dryden turbulence with no mean airspeed (no wind, no tanker)",
+       {{"s.yaml", kBase + "environment:\n  turbulence: {model: dryden}\n"}},
+       "run s.yaml",
+       2,
+       "s.yaml:9:23: environment.turbulence.model: Dryden turbulence is carried by the mean "
+       "airspeed, which is 0 m/s here"},
+      {"an error in a shipped scenario names it as shipped",
+       {},
+       "validate ground_test_fov30 --set physics.dt_s=0.003",
+       2,
+       "ground_test_fov30.yaml (shipped):41:14: sensors.lidar.rate_hz: must divide the physics "
+       "rate"},
       {"duration past 1e12 steps",
        {{"s.yaml", replace(kBase, "0.01", "1e19")}},
        "run s.yaml",

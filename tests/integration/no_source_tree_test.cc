@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -27,7 +29,19 @@ TEST(NoSourceTree, EveryShippedScenarioRunsFromACopyOfTheBinary) {
   ASSERT_NE(dir.rfind(source, 0), 0u) << "the temporary folder lies inside the source tree";
   fs::copy_file(VTR_BINARY, dir + "/vtr");
   std::ofstream script(dir + "/script.sh");
-  script << "set -e\nmount -t tmpfs none '" << source << "'\n"
+  script << "set -e\n";
+  // Under the sanitizers, LeakSanitizer reads its suppressions from the source tree: a copy.
+  const std::string suppressions = source + "/tests/sanitizers/lsan.supp";
+  if (const char* lsan = std::getenv("LSAN_OPTIONS")) {
+    std::string options = lsan;
+    const std::size_t at = options.find(suppressions);
+    if (at != std::string::npos) {
+      fs::copy_file(suppressions, dir + "/lsan.supp");
+      options.replace(at, suppressions.size(), dir + "/lsan.supp");
+    }
+    script << "export LSAN_OPTIONS='" << options << "'\n";
+  }
+  script << "mount -t tmpfs none '" << source << "'\n"
          << "test ! -e '" << source << "/scenarios'\ncd '" << dir << "'\n";
   for (const ShippedScenario& s : shipped_scenarios()) {
     script << "./vtr run " << s.name << " --set duration_s=0.1 --out runs/" << s.name
