@@ -14,7 +14,9 @@ add_custom_command(
 
 # The files the shipped scenarios and the built-in models read (meshes), compiled in as well
 # (engine/shipped_files.h: paths "shipped:models/assets/NAME").
-file(GLOB VTR_SHIPPED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/assets/*)
+file(GLOB VTR_SHIPPED_FILES LIST_DIRECTORIES false CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/models/assets/*)
+list(FILTER VTR_SHIPPED_FILES EXCLUDE REGEX "/\\.[^/]*$")  # no hidden files (editor swap files)
 list(SORT VTR_SHIPPED_FILES)
 set(embedded_files ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cc)
 string(REPLACE ";" "|" shipped_file_arg "${VTR_SHIPPED_FILES}")

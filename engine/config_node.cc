@@ -303,11 +303,17 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
     const YamlDocuments documents = scan_yaml_events(text, file);
-    if (documents.stalled) {
+    // A second document that does not start at '---' was started by a stray flow indicator
+    // after the first node ("[1]\n,"), not written as one.
+    const auto second_at = static_cast<std::size_t>(std::max(0, documents.second_start.pos));
+    const bool stray_second =
+        documents.count > 1 && (second_at >= text.size() || text.compare(second_at, 3, "---") != 0);
+    if (documents.stalled || stray_second) {
+      const YAML::Mark& at = documents.stalled ? documents.stall : documents.second_start;
       SourceLocation loc;
       loc.file = file;
-      loc.line = documents.stall.line + 1;
-      loc.column = documents.stall.column + 1;
+      loc.line = at.line + 1;
+      loc.column = at.column + 1;
       throw InputError(loc, "",
                        "YAML syntax error: the text cannot be read past this point (a ',' or "
                        "another flow indicator outside [ ] or { }?)");

@@ -5,12 +5,15 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <assimp/DefaultLogger.hpp>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "engine/gltf_uris.h"
 #include "engine/input_error.h"
@@ -238,15 +241,29 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
 }
 
 // tinygltf's file access for the buffers and images a glTF names: shipped files from the
-// binary, others from disk.
+// binary, others from disk, and only inside the glTF's own folder (`user` points at it: "" for
+// a glTF named by a bare file name). tinygltf tries BASE/URI, then ./URI: the second, a file of
+// the working directory, is refused (check_gltf_uris has refused URIs that climb out already).
+bool inside_gltf_folder(const std::string& path, const void* user) {
+  const std::string& base = *static_cast<const std::string*>(user);
+  if (base.empty()) return !path.empty() && path.front() != '/' && path.rfind("./", 0) != 0;
+  const std::string prefix = base.back() == '/' ? base : base + "/";
+  return path.compare(0, prefix.size(), prefix) == 0;
+}
+
 bool gltf_file_exists(const std::string& path, void* user) {
+  if (!inside_gltf_folder(path, user)) return false;
   if (is_shipped_path(path)) return find_shipped_file(path) != nullptr;
-  return tinygltf::FileExists(path, user);
+  return tinygltf::FileExists(path, nullptr);
 }
 
 bool gltf_read_file(std::vector<unsigned char>* out, std::string* error, const std::string& path,
                     void* user) {
-  if (!is_shipped_path(path)) return tinygltf::ReadWholeFile(out, error, path, user);
+  if (!inside_gltf_folder(path, user)) {
+    if (error != nullptr) *error = "outside the glTF's folder";
+    return false;
+  }
+  if (!is_shipped_path(path)) return tinygltf::ReadWholeFile(out, error, path, nullptr);
   const ShippedFile* file = find_shipped_file(path);
   if (file == nullptr) {
     if (error != nullptr) *error = "no shipped file " + path;
@@ -271,10 +288,13 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& path,
     if (error != nullptr) *error = "vtr never writes glTF files";
     return false;
   };
+  std::string base_dir = std::filesystem::path(path).parent_path().string();
+  files.user_data = &base_dir;
   loader.SetFsCallbacks(files);
   tinygltf::Model model;
   std::string error, warning;
-  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    mesh_error(path, key_path, "glTF file larger than 4 GiB");
   const bool ok =
       lower_extension(path) == ".glb"
           ? loader.LoadBinaryFromMemory(&model, &error, &warning,
@@ -331,6 +351,16 @@ class ScopedAssimpLog {
   ScopedAssimpLog& operator=(const ScopedAssimpLog&) = delete;
 };
 
+// assimp's file system for a mesh read from memory: it has no other file (an OBJ's mtllib, a
+// texture), where the default would open it in the working directory.
+class NoFiles final : public Assimp::IOSystem {
+ public:
+  bool Exists(const char*) const override { return false; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char*, const char*) override { return nullptr; }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+};
+
 // Reads the file at `path` through assimp, or `shipped`'s bytes (from memory, the extension as
 // the format hint) when it is given.
 TriangleMesh load_with_assimp(const std::string& path, const ShippedFile* shipped,
@@ -342,10 +372,11 @@ TriangleMesh load_with_assimp(const std::string& path, const ShippedFile* shippe
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType;
-  const aiScene* scene = shipped != nullptr
-                             ? importer.ReadFileFromMemory(shipped->data, shipped->size, flags,
-                                                           lower_extension(path).substr(1).c_str())
-                             : importer.ReadFile(path, flags);
+  const std::string hint = lower_extension(path).empty() ? "" : lower_extension(path).substr(1);
+  if (shipped != nullptr) importer.SetIOHandler(new NoFiles);  // nothing beside it from disk
+  const aiScene* scene = shipped != nullptr ? importer.ReadFileFromMemory(
+                                                  shipped->data, shipped->size, flags, hint.c_str())
+                                            : importer.ReadFile(path, flags);
   if (scene == nullptr)
     mesh_error(path, key_path, std::string("cannot read mesh: ") + importer.GetErrorString());
   std::size_t skipped_faces = 0;

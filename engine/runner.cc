@@ -219,6 +219,19 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
   const std::int64_t progress_every = std::max<std::int64_t>(1, total / 100);
   std::unique_ptr<SensorSet> sensor_set;
   std::unique_ptr<PipelineSet> pipeline_set;
+  // The progress line is ended also when an exception other than those below leaves the run, so
+  // that the message printed next starts on a line of its own.
+  struct EndProgress {
+    const RunOptions& options;
+    const World& world;
+    std::int64_t total;
+    bool done = false;
+    void operator()(std::int64_t step) {
+      if (!done && options.progress) options.progress(step, total, true);
+      done = true;
+    }
+    ~EndProgress() { (*this)(world.step_index()); }
+  } end_progress{options, world, total, false};
   try {
     sensor_set = std::make_unique<SensorSet>(scenario, extensions, world, options);
     SensorSet& sensors = *sensor_set;
@@ -259,8 +272,7 @@ RunSummary run_scenario(const Scenario& scenario, const Extensions& extensions,
     summary.message = failure.what();
   }
   summary.steps = world.step_index();
-  if (options.progress)
-    options.progress(summary.outcome == "ok" ? total : summary.steps, total, true);
+  end_progress(summary.outcome == "ok" ? total : summary.steps);
   summary.sim_time_s = world.time_s();
   summary.metrics = world_metrics(world);
   const auto note_write_error = [&summary](const WriteError& failure) {

@@ -221,8 +221,8 @@ Scenario load_from_root(YAML::Node root, const std::shared_ptr<const ConfigDocum
   load_components(top.child_or_null("sensors"), extensions.sensors, "sensor", s, s.sensors);
   load_components(top.child_or_null("pipelines"), extensions.pipelines, "pipeline", s, s.pipelines);
   s.record = load_record(top.child_or_null("record"), s.physics);
+  top.reject_unknown_keys();  // a misspelt key first: it may be why a check below fails
   check_turbulence_airspeed(top, s, extensions);
-  top.reject_unknown_keys();
   return s;
 }
 

@@ -84,6 +84,7 @@ class ExpansionCounter final : public YAML::EventHandler {
       documents_.stall = mark;
     }
     ++documents_started_;
+    if (documents_.count == 1) documents_.second_start = mark;
     document_start_ = mark;
     document_has_node_ = false;
   }
@@ -92,6 +93,13 @@ class ExpansionCounter final : public YAML::EventHandler {
   }
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    if (documents_.stalled) return;
+    // yaml-cpp lets an alias name the collection it is inside (a: &a [*a]) and builds a cyclic
+    // tree, which expands without end.
+    if (open_anchors_.count(anchor) > 0) {
+      fail_at(file_, mark.line + 1, mark.column + 1,
+              "an alias inside the node it repeats (the document would expand without end)");
+    }
     const auto found = sizes_.find(anchor);
     add(mark, found == sizes_.end() ? 1 : found->second);
   }
@@ -110,14 +118,14 @@ class ExpansionCounter final : public YAML::EventHandler {
   }
   void OnMapEnd() override { end(); }
 
-  struct Open {
-    std::size_t size;  // expanded nodes of this collection so far, itself included
-    YAML::anchor_t anchor;
-  };
   /// The documents seen so far.
   const YamlDocuments& documents() const { return documents_; }
 
  private:
+  struct Open {
+    std::size_t size;  // expanded nodes of this collection so far, itself included
+    YAML::anchor_t anchor;
+  };
   // Adds n expanded nodes to the document and to every open collection; the first node of a
   // document is where it is said to start.
   void add(const YAML::Mark& mark, std::size_t n) {
@@ -141,10 +149,13 @@ class ExpansionCounter final : public YAML::EventHandler {
   void start(const YAML::Mark& mark, YAML::anchor_t anchor) {
     add(mark, 1);
     open_.push_back({0, anchor});  // its own 1 is counted in the parent's size below
+    if (anchor != YAML::NullAnchor) open_anchors_.insert(anchor);
   }
   void end() {
+    if (open_.empty()) return;
     const Open done = open_.back();
     open_.pop_back();
+    open_anchors_.erase(done.anchor);
     const std::size_t size = std::min(done.size + 1, max_nodes_ + 1);
     if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = size;
     if (!open_.empty()) open_.back().size = std::min(open_.back().size + done.size, max_nodes_ + 1);
@@ -155,6 +166,7 @@ class ExpansionCounter final : public YAML::EventHandler {
   std::size_t total_ = 0;
   std::vector<Open> open_;
   std::unordered_map<YAML::anchor_t, std::size_t> sizes_;
+  std::unordered_set<YAML::anchor_t> open_anchors_;
   YamlDocuments documents_;
   YAML::Mark document_start_ = YAML::Mark::null_mark();
   int documents_started_ = 0;

@@ -21,10 +21,11 @@ void check_utf8(const std::string& text, const std::string& file);
 
 /// What one pass over the parser's events of a text found.
 struct YamlDocuments {
-  int count = 0;           ///< documents that hold a node, counted up to 2
-  YAML::Mark second_root;  ///< where the second one's first node is (when count == 2)
-  bool stalled = false;    ///< the parser stopped making progress at `stall` (see below)
-  YAML::Mark stall;        ///< where a document started again at the previous one's place
+  int count = 0;            ///< documents that hold a node, counted up to 2
+  YAML::Mark second_start;  ///< where the parser started the second one (its '---', if any)
+  YAML::Mark second_root;   ///< where the second one's first node is (when count == 2)
+  bool stalled = false;     ///< the parser stopped making progress at `stall` (see below)
+  YAML::Mark stall;         ///< where a document started again at the previous one's place
 };
 
 /// One pass over the parser's events of `text` (no tree is built). Throws InputError at the

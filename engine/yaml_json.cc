@@ -11,7 +11,7 @@ bool integer_text(const std::string& s, std::int64_t& value) {
   const char* begin = s.data();
   const char* end = s.data() + s.size();
   if (begin != end && *begin == '+') ++begin;
-  if (begin == end) return false;
+  if (begin == end || (begin != s.data() && *begin == '-')) return false;  // "+-5" is text
   const auto [stop, error] = std::from_chars(begin, end, value);
   return error == std::errc() && stop == end;
 }

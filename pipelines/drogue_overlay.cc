@@ -59,7 +59,15 @@ OverlayImage drogue_overlay_image(const FlashLidarFrame& f, const DrogueCentreEs
       std::copy(first, first + row_bytes,
                 &rgb[(static_cast<std::size_t>(row) * scale + dy) * row_bytes]);
   }
-  if (estimate.valid) {
+  // A fit on nearly collinear pixels may give a huge or non-finite circle: nothing to draw then
+  // (and no float-to-int conversion out of range).
+  const double reach = 4.0 * (f.width + f.height);
+  const bool drawable = estimate.valid && std::isfinite(estimate.radius_px) &&
+                        std::isfinite(estimate.centre_px.x()) &&
+                        std::isfinite(estimate.centre_px.y()) && estimate.radius_px < reach &&
+                        std::abs(estimate.centre_px.x()) < reach &&
+                        std::abs(estimate.centre_px.y()) < reach;
+  if (drawable) {
     // The fitted circle (Sec. 3.4 line 15) and a short cross at its centre: red on the
     // intensity panel (as in the paper), white on the range-coloured one, where near returns
     // are red themselves.

@@ -8,7 +8,8 @@
 #
 #   scripts/fuzz_smoke.sh [SECONDS [TARGET...]]
 # Environment: FUZZ_SECONDS (default 30 per target), FUZZ_JOBS (targets at once, default 2),
-# FUZZ_TIMEOUT_S (one input's limit, default 10), FUZZ_RSS_MB (default 2048),
+# FUZZ_TIMEOUT_S (one input's limit, default 10), FUZZ_RSS_MB (default 2048), FUZZ_SEED (libFuzzer's
+# -seed, default 1, so that a finding in CI reproduces with the same build and seed),
 # FUZZ_SKIP_BUILD=1 (use the build folder as it is), FUZZ_BUILD_DIR (default build/fuzz; any build
 # configured with VTR_BUILD_FUZZ=ON, e.g. build/asan, which .ci/run uses).
 set -euo pipefail
@@ -51,7 +52,7 @@ run_one() {
   local work=$build_dir/corpus-work/$t findings=$build_dir/findings/$t
   rm -rf "$work" "$findings"
   mkdir -p "$work" "$findings"
-  local args=(-max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT_S:-10}"
+  local args=(-max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT_S:-10}" -seed="${FUZZ_SEED:-1}"
               -rss_limit_mb="${FUZZ_RSS_MB:-2048}" -print_final_stats=1
               -artifact_prefix="$findings/")
   if [ -n "$dict" ]; then args+=(-dict="$dict"); fi

@@ -118,10 +118,16 @@ void FlashLidarSensor::record(const FlashLidarFrame& f) {
 
 void FlashLidarSensor::write_meta() const {
   const PinholeCamera& k = geometry_.sensor;
-  const Eigen::Quaterniond q = mount_.R_BM.normalized();
+  // Both quaternions with w >= 0, as index.csv writes X_WS.
+  const auto w_positive = [](Eigen::Quaterniond r) {
+    r.normalize();
+    if (r.w() < 0) r.coeffs() = -r.coeffs();
+    return r;
+  };
+  const Eigen::Quaterniond q = w_positive(mount_.R_BM);
   const Eigen::Isometry3d X_BS = optical_pose_in_world(Eigen::Isometry3d::Identity(), mount_);
   const Eigen::Vector3d p_BS = X_BS.translation();
-  const Eigen::Quaterniond q_BS(X_BS.linear());
+  const Eigen::Quaterniond q_BS = w_positive(Eigen::Quaterniond(X_BS.linear()));
   nlohmann::json meta = {
       {"sensor", name_},
       {"type", "flash_lidar"},

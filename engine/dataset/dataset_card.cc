@@ -1,5 +1,6 @@
 #include "engine/dataset/dataset_card.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -44,6 +45,13 @@ void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
                  part.find_first_not_of("0123456789") == std::string::npos && part.size() < 10 &&
                  std::stoul(part) < at->size()) {
         at = &(*at)[std::stoul(part)];
+      } else if (at->is_array()) {
+        // A list item by its name, as --set paths select them (engine/overrides.h).
+        const auto item = std::find_if(at->begin(), at->end(), [&part](const nlohmann::json& x) {
+          return x.is_object() && x.contains("name") && x["name"] == part;
+        });
+        found = item != at->end();
+        if (found) at = &*item;
       } else {
         found = false;
       }

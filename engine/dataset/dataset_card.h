@@ -37,7 +37,8 @@ std::string distribution_text(const AxisDistribution& distribution);
 /// Replaces, in `params` (a sensor's resolved parameters as JSON), the base value of every key
 /// that an axis randomises (axis path = `prefix` + key path, e.g. "sensors.lidar." +
 /// "noise.range_sigma_m") by "randomised per episode: " + its distribution, so that the card
-/// does not list a value that no episode used. Paths that do not lead to a value are left alone.
+/// does not list a value that no episode used. Path parts select object keys, list indices or
+/// list items by `name`; paths that do not lead to a value are left alone.
 void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
                             const std::vector<RandomAxis>& axes);
 

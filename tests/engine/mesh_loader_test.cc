@@ -106,6 +106,50 @@ TEST(MeshLoader, AccessorsPastTheirBufferAreInputErrorsWithoutOverflow) {
   EXPECT_NE(view.find("reads past the end"), std::string::npos) << view;
 }
 
+// RFC 4648 base64 without padding checks (the test files are well formed).
+std::string base64_decoded(const std::string& text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned value = 0;
+  int bits = 0;
+  for (const char c : text) {
+    const std::size_t d = alphabet.find(c);
+    if (d == std::string::npos) continue;
+    value = (value << 6) | static_cast<unsigned>(d);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<char>((value >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+TEST(MeshLoader, AnExternalBufferIsReadFromTheGltfsFolderNeverTheWorkingDirectory) {
+  // tinygltf looks for a buffer in the glTF's folder, then in "."; vtr refuses the second.
+  namespace fs = std::filesystem;
+  const std::string root = test::make_temp_dir("mesh-cwd");
+  fs::create_directories(root + "/model");
+  fs::create_directories(root + "/work");
+  std::string gltf = test::read_file(kMeshes + "tetrahedron.gltf");
+  const std::size_t uri = gltf.find("data:application/octet-stream;base64,");
+  ASSERT_NE(uri, std::string::npos);
+  const std::size_t end = gltf.find('"', uri);
+  const std::string bin = base64_decoded(gltf.substr(uri, end - uri).substr(37));
+  gltf.replace(uri, end - uri, "tet.bin");
+  std::ofstream(root + "/model/tet.gltf") << gltf;
+  std::ofstream(root + "/work/tet.bin", std::ios::binary) << bin;
+  const fs::path previous = fs::current_path();
+  fs::current_path(root + "/work");
+  const std::string error = error_of(root + "/model/tet.gltf");
+  fs::current_path(previous);
+  EXPECT_NE(error.find("cannot read glTF"), std::string::npos) << error;
+  // Beside the glTF, the same buffer loads, and gives the embedded tetrahedron.
+  std::ofstream(root + "/model/tet.bin", std::ios::binary) << bin;
+  const TriangleMesh mesh = load_mesh_file(root + "/model/tet.gltf", {1, 1, 1}, "k");
+  EXPECT_EQ(mesh.triangles, load_mesh_file(kMeshes + "tetrahedron.gltf", {1, 1, 1}, "k").triangles);
+}
+
 TEST(MeshLoader, CleanFilesLoadWithoutWarnings) {
   EXPECT_TRUE(load_mesh_file(kMeshes + "tetrahedron.gltf", {1, 1, 1}, "k").load_warnings.empty());
   EXPECT_TRUE(load_mesh_file(kMeshes + "cube.obj", {1, 1, 1}, "k").load_warnings.empty());

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -37,6 +39,20 @@ class StopsAfter final : public SimPipeline {
   std::string name_ = "stops_after";
   std::int64_t finish_after_;
   std::int64_t steps_ = 0;
+};
+
+// Throws from its fifth step: an exception the runner does not turn into an outcome.
+class ThrowsAtStepFive final : public SimPipeline {
+ public:
+  const std::string& name() const override { return name_; }
+  void after_step(World& world) override {
+    if (world.step_index() == 5) throw std::logic_error("a pipeline's own defect");
+  }
+  bool finished() const override { return false; }
+  nlohmann::json finish(const World&) override { return nlohmann::json::object(); }
+
+ private:
+  std::string name_ = "throws";
 };
 
 using ProgressCall = std::tuple<std::int64_t, std::int64_t, bool>;
@@ -91,6 +107,27 @@ TEST(Runner, AStoppedRunEndsItsProgressWhereItStopped) {
   ASSERT_EQ(calls.size(), 1u);
   EXPECT_EQ(calls.back(), ProgressCall(0, 100, true));
   EXPECT_EQ(exit_code_for(summary), 130);
+}
+
+TEST(Runner, AnExceptionLeavingTheRunStillEndsTheProgressLine) {
+  std::vector<ProgressCall> calls;
+  RunOptions options;
+  options.run_dir = test::make_temp_dir("runner-throws");
+  options.progress = [&calls](std::int64_t step, std::int64_t total, bool last) {
+    calls.emplace_back(step, total, last);
+  };
+  options.extra_pipelines = [](World&, const PipelineRuntime&) {
+    std::vector<std::unique_ptr<SimPipeline>> out;
+    out.push_back(std::make_unique<ThrowsAtStepFive>());
+    return out;
+  };
+  EXPECT_THROW(run_scenario(test::load_text(kScenario), test::extensions(), options),
+               std::logic_error);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back(), ProgressCall(5, 100, true));
+  EXPECT_EQ(std::count_if(calls.begin(), calls.end(),
+                          [](const ProgressCall& c) { return std::get<2>(c); }),
+            1);
 }
 
 }  // namespace

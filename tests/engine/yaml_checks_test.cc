@@ -159,6 +159,17 @@ TEST(YamlChecks, AnAliasBombIsRefusedAtTheAliasThatCrossesTheBudget) {
             std::string::npos);
 }
 
+TEST(YamlChecks, AnAliasInsideTheNodeItNamesIsRefusedAtOnce) {
+  // yaml-cpp builds a cyclic tree for these; walking it would only stop at the budget.
+  const std::string cycle = expansion_error("a: &a [*a]\n", kMaxYamlNodes);
+  EXPECT_EQ(cycle.rfind("f.yaml:1:", 0), 0u) << cycle;
+  EXPECT_NE(cycle.find("an alias inside the node it repeats"), std::string::npos) << cycle;
+  EXPECT_NE(expansion_error("m: &m {k: [1, {j: *m}]}\n", kMaxYamlNodes).find("an alias inside"),
+            std::string::npos);
+  // An alias after its node has closed is fine, also inside a sibling.
+  EXPECT_EQ(expansion_error("a: &a [1]\nb: [*a, {c: *a}]\n", kMaxYamlNodes), "");
+}
+
 TEST(YamlChecks, DocumentsAreCountedAndAStrayCommaDoesNotLoopForever) {
   EXPECT_EQ(scan_yaml_events("a: 1\n", "f.yaml").count, 1);
   EXPECT_EQ(scan_yaml_events("", "f.yaml").count, 0);
@@ -176,6 +187,12 @@ TEST(YamlChecks, DocumentsAreCountedAndAStrayCommaDoesNotLoopForever) {
     EXPECT_LE(stray.count, 1);
   }
   EXPECT_FALSE(scan_yaml_events("a: 1\n---\nb: 2\n", "f.yaml").stalled);
+  // A second document that yaml-cpp starts at a stray ',' after the first node, not at '---'.
+  const YamlDocuments after = scan_yaml_events("[1]\n,\n", "f.yaml");
+  if (after.count == 2) {
+    EXPECT_EQ(after.second_start.line, 1);
+    EXPECT_EQ(after.second_start.column, 0);
+  }
   EXPECT_THROW(scan_yaml_events("a: [unclosed\n", "f.yaml"), YAML::Exception);  // the caller's
 }
 

@@ -77,6 +77,11 @@ TEST(YamlJson, IntegersStayIntegersAndFloatsStayFloats) {
   EXPECT_EQ(big[0].get<double>(), 9223372036854775808.0);
 }
 
+TEST(YamlJson, SignsAreReadOnceOnly) {
+  const nlohmann::json j = convert("[+-5, -+5, --5]");
+  for (const auto& item : j) EXPECT_FALSE(item.is_number_integer()) << item.dump();
+}
+
 TEST(YamlJson, QuotedScalarsStayStrings) {
   const nlohmann::json j = convert(R"(['128', "true", '1.5', plain])");
   EXPECT_EQ(j.dump(), R"(["128","true","1.5","plain"])");

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "sensors/lidar_frame_io.h"
 
@@ -99,6 +100,21 @@ TEST(DrogueOverlay, AnInvalidEstimateDrawsNoCircle) {
       const auto p = at(image, x, y);
       ASSERT_TRUE(p[0] == p[1] && p[1] == p[2]) << x << "," << y;  // intensity grey only
     }
+  }
+}
+
+TEST(DrogueOverlay, AHugeOrNonFiniteFitDrawsNoCircleAndDoesNotOverflow) {
+  // A fit on nearly collinear pixels can give such circles (UBSan checks the conversions).
+  for (const double radius : {1e300, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    DrogueCentreEstimate e = circle_estimate();
+    e.radius_px = radius;
+    e.centre_px = Eigen::Vector2d(1e250, -1e250);
+    const OverlayImage image = drogue_overlay_image(flat_frame(), e, kScale);
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < kSize * kScale; ++x) {
+        const auto p = at(image, x, y);
+        ASSERT_TRUE(p[0] == p[1] && p[1] == p[2]) << radius << " at " << x << "," << y;
+      }
   }
 }
 

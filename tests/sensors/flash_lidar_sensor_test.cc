@@ -79,6 +79,7 @@ TEST(FlashLidarSensor, RecordsFramesThatMatchThePlateGeometry) {
   EXPECT_EQ(meta["X_BM"]["q_wxyz"].dump(), "[1.0,0.0,0.0,0.0]");
   EXPECT_EQ(meta["X_BS"]["xyz_m"].dump(), "[0.06,0.0,0.0]");
   const auto q_BS = meta["X_BS"]["q_wxyz"].get<std::vector<double>>();
+  EXPECT_GE(q_BS[0], 0.0);  // w >= 0, as index.csv writes its quaternions
   const Eigen::Matrix3d R_BS =
       Eigen::Quaterniond(q_BS[0], q_BS[1], q_BS[2], q_BS[3]).toRotationMatrix();
   Eigen::Matrix3d expected_R_BS;

@@ -58,6 +58,15 @@ TEST(DatasetCard, RandomisedSensorKeysNoLongerShowTheirBaseValue) {
   EXPECT_EQ(params, expected) << params.dump(2);
 }
 
+TEST(DatasetCard, ListItemsAreFollowedByNameToo) {
+  nlohmann::json params = nlohmann::json::parse(
+      R"json({"zones": [{"name": "near", "gain": 1.0}, {"name": "far", "gain": 2.0}]})json");
+  mark_randomised_params(params, "sensors.lidar.",
+                         {uniform_axis("sensors.lidar.zones.far.gain", 1, 3)});
+  EXPECT_EQ(params["zones"][0]["gain"], 1.0);
+  EXPECT_EQ(params["zones"][1]["gain"], "randomised per episode: uniform [1, 3)");
+}
+
 TEST(DatasetCard, TheCardListsEachRandomisedPathWithItsDistribution) {
   DatasetRecipe recipe;
   recipe.info.scenario = "ground_test_fov30";
