@@ -26,9 +26,19 @@ World::~World() {
   for (auto it = constraints_.rbegin(); it != constraints_.rend(); ++it) {
     dynamics_->removeConstraint(it->get());
   }
-  for (auto it = bodies_.rbegin(); it != bodies_.rend(); ++it) {
-    dynamics_->removeRigidBody(it->body.get());
+  // Teardown in O(bodies + pairs): removeRigidBody searches Bullet's list of moving bodies
+  // linearly, and each proxy removal scans every overlapping pair, so removing 200k bodies one
+  // by one took most of a minute. Instead every pair is dropped in one pass, then the dynamics
+  // world goes first: its destructor frees each body's proxy (now without pairs to scan), and the
+  // bodies are destroyed after it.
+  btOverlappingPairCache* pairs = broadphase_->getOverlappingPairCache();
+  btBroadphasePairArray& all = pairs->getOverlappingPairArray();
+  for (int i = all.size() - 1; i >= 0; --i) {
+    btBroadphasePair& pair = all[i];
+    pairs->cleanOverlappingPair(pair, dispatcher_.get());
+    pairs->removeOverlappingPair(pair.m_pProxy0, pair.m_pProxy1, dispatcher_.get());
   }
+  dynamics_.reset();
 }
 
 btCollisionShape* World::own_shape(std::unique_ptr<btCollisionShape> shape) {
@@ -114,8 +124,14 @@ void World::rebalance_broadphase_if_large() {
   // and loading became quadratic (40k boxes took 10 s). Rebuilding the tree top-down every
   // kBroadphaseRebuildEvery bodies keeps each insert near log(n). Worlds below the threshold
   // (every shipped scenario) keep Bullet's own tree, so their results are unchanged.
+  // The rebuilds come at 4096 bodies, then every max(1024, n / 8) bodies: a fixed period made
+  // the rebuilds themselves quadratic (200k bodies: 195 rebuilds of O(n log n)), a growing one
+  // keeps their total O(n log n) while an ordered run of inserts stays short next to n.
   const std::size_t n = bodies_.size();
-  if (n < kBroadphaseRebuildThreshold || n % kBroadphaseRebuildEvery != 0) return;
+  if (n < kBroadphaseRebuildThreshold) return;
+  std::size_t next = kBroadphaseRebuildThreshold;
+  while (next < n) next += std::max(kBroadphaseRebuildEvery, next / 8);
+  if (next != n) return;
   // A small bottom-up threshold: Bullet's default (128) builds each bucket by O(k^3) pair search.
   constexpr int kBottomUpBelow = 8;
   broadphase_->m_sets[0].optimizeTopDown(kBottomUpBelow);

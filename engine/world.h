@@ -128,7 +128,7 @@ class World {
   /// hose and robot joints stay under 2.2 mm).
   static constexpr double kJointErrorWarning_m = 0.01;
   /// Body count from which the broadphase tree is rebuilt as bodies are added (no shipped
-  /// scenario comes near it), and the interval of the rebuilds, bodies.
+  /// scenario comes near it), and the least interval of the rebuilds (it grows as n / 8), bodies.
   static constexpr std::size_t kBroadphaseRebuildThreshold = 4096;
   static constexpr std::size_t kBroadphaseRebuildEvery = 1024;
   /// Largest joint separation among the constraints after the last step, metres: the distance
