@@ -372,7 +372,8 @@ TriangleMesh load_with_assimp(const std::string& path, const ShippedFile* shippe
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType;
-  const std::string hint = lower_extension(path).empty() ? "" : lower_extension(path).substr(1);
+  const std::string ext = lower_extension(path);
+  const std::string hint = ext.empty() ? "" : ext.substr(1);   // "obj"
   if (shipped != nullptr) importer.SetIOHandler(new NoFiles);  // nothing beside it from disk
   const aiScene* scene = shipped != nullptr ? importer.ReadFileFromMemory(
                                                   shipped->data, shipped->size, flags, hint.c_str())

@@ -33,11 +33,8 @@ World::~World() {
   // bodies are destroyed after it.
   btOverlappingPairCache* pairs = broadphase_->getOverlappingPairCache();
   btBroadphasePairArray& all = pairs->getOverlappingPairArray();
-  for (int i = all.size() - 1; i >= 0; --i) {
-    btBroadphasePair& pair = all[i];
-    pairs->cleanOverlappingPair(pair, dispatcher_.get());
-    pairs->removeOverlappingPair(pair.m_pProxy0, pair.m_pProxy1, dispatcher_.get());
-  }
+  for (int i = all.size() - 1; i >= 0; --i)  // the last pair each time: O(1) per removal
+    pairs->removeOverlappingPair(all[i].m_pProxy0, all[i].m_pProxy1, dispatcher_.get());
   dynamics_.reset();
 }
 
