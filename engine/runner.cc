@@ -1,9 +1,11 @@
 #include "engine/runner.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/atomic_file.h"
 #include "engine/input_error.h"
@@ -78,16 +80,33 @@ class SensorSet {
         renderer_ = options.make_renderer ? options.make_renderer() : make_gl_range_renderer();
         scene_ = std::make_unique<WorldRenderScene>(world, runtime_.material_names, *renderer_);
       }
-      const std::uint32_t missing = request.channels & ~kRangeSensorChannels;
+      const std::uint32_t missing = request.channels & ~renderer_->supported_channels();
       if (missing != 0) {
         throw RunFailure("the renderer cannot produce the image channels " +
                          render_channel_names(missing));
       }
-      return renderer_->add_camera(request.camera);
+      return renderer_->add_view(request);
     };
+    // Jobs of one view are its layers (a stereo pair): they render in one pass.
     runtime_.render_views = [this](const World& w, const std::vector<RenderViewJob>& jobs) {
       scene_->sync(w);
-      for (const RenderViewJob& job : jobs) renderer_->render(job.view, job.X_WC, *job.out);
+      for (std::size_t first = 0; first < jobs.size();) {
+        std::size_t last = first + 1;
+        while (last < jobs.size() && jobs[last].view == jobs[first].view) ++last;
+        std::array<Eigen::Isometry3d, 2> poses;
+        std::array<IdealRangeImage*, 2> outs{};
+        for (std::size_t i = first; i < last; ++i) {
+          const auto layer = static_cast<std::size_t>(jobs[i].layer);
+          if (last - first > poses.size() || layer >= last - first) {
+            throw std::logic_error("render jobs of a view must be its layers 0 .. n-1");
+          }
+          poses[layer] = jobs[i].X_WC;
+          outs[layer] = jobs[i].out;
+        }
+        renderer_->render_layers(jobs[first].view, poses.data(), outs.data(),
+                                 static_cast<int>(last - first));
+        first = last;
+      }
     };
     for (const SensorSpec& spec : scenario.sensors) {
       sensors_.push_back(extensions.sensors.find(spec.type)->create_sensor(spec, world, runtime_));

@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 
 #include <array>
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -17,29 +18,122 @@
 namespace vtr {
 namespace {
 
-// Object -> optical frame, then a pinhole projection with reversed, infinite-far depth.
+// Object -> optical frame of the instance's layer (a stereo pair is one draw with two instances,
+// one per layer), then a pinhole projection with reversed, infinite-far depth.
 const char* const kVertexShader = R"(#version 450 core
+#extension GL_ARB_shader_viewport_layer_array : require
 layout(location = 0) in vec3 a_position;
-uniform mat4 u_model_view;
+uniform mat4 u_model_view[2];
 uniform mat4 u_projection;
 out vec3 v_position_optical;
+out vec3 v_position_object;
+flat out int v_layer;
 void main() {
-  vec4 p = u_model_view * vec4(a_position, 1.0);
+  vec4 p = u_model_view[gl_InstanceID] * vec4(a_position, 1.0);
   v_position_optical = p.xyz;
+  v_position_object = a_position;
+  v_layer = gl_InstanceID;
+  gl_Layer = gl_InstanceID;
   gl_Position = u_projection * p;
 }
 )";
 
-// Radial range from the optical-frame position (never from the depth buffer); the face normal
-// from screen-space derivatives of that position.
+// Output 0: radial range from the optical-frame position (never from the depth buffer) and the
+// face normal from screen-space derivatives of that position; ids. Outputs 1 and 2 (the shading
+// channels, only when the view asked for them): linear RGB radiance (Lambert + normalised
+// Blinn-Phong under a sun and an ambient sky, RenderMaterial's pattern in the object frame),
+// in-band IR radiance, the camera-facing normal and the z-depth.
 const char* const kFragmentShader = R"(#version 450 core
 in vec3 v_position_optical;
+in vec3 v_position_object;
+flat in int v_layer;
 uniform vec2 u_ids;  // (object id, material index)
+uniform bool u_shading;
+uniform vec3 u_sun_optical[2];  // unit vector towards the sun, per layer
+uniform float u_sun_irradiance;
+uniform float u_ambient;
+uniform vec3 u_albedo;
+uniform float u_specular;
+uniform float u_shininess;
+uniform uint u_pattern;
+uniform float u_pattern_size;
+uniform uint u_pattern_seed;
+uniform float u_ir;
 layout(location = 0) out vec4 o_range;
+layout(location = 1) out vec4 o_color;
+layout(location = 2) out vec4 o_normal;
+
+const float kPi = 3.14159265358979;
+
+uint mix_hash(uint h) {
+  h ^= h >> 16; h *= 0x7feb352du; h ^= h >> 15; h *= 0x846ca68bu; h ^= h >> 16;
+  return h;
+}
+uint cell_hash(ivec3 c, uint seed) {
+  uint h = mix_hash(seed * 0x9e3779b9u + 0x632be5abu);
+  h = mix_hash(h ^ uint(c.x) * 0x8da6b343u);
+  h = mix_hash(h ^ uint(c.y) * 0xd8163841u);
+  return mix_hash(h ^ uint(c.z) * 0xcb1ab31fu);
+}
+float unit(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
+
+// Seed 003's pseudo receiver texture: discs and squares of random grey levels on a grey ground,
+// one candidate shape per cell of feature size, the highest-ranked covering shape wins.
+float random_shapes(vec2 q, int axis, uint seed) {
+  ivec2 cell = ivec2(floor(q));
+  float level = 0.45;
+  uint best = 0u;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 c = cell + ivec2(dx, dy);
+      uint h = cell_hash(ivec3(c, axis), seed);
+      vec2 centre = vec2(c) + vec2(unit(h), unit(mix_hash(h + 1u)));
+      float radius = 0.3 + 0.5 * unit(mix_hash(h + 2u));
+      vec2 d = abs(q - centre);
+      bool square = (mix_hash(h + 3u) & 1u) == 1u;
+      bool inside = square ? max(d.x, d.y) < radius : dot(d, d) < radius * radius;
+      uint rank = mix_hash(h + 4u) | 1u;
+      if (inside && rank > best) {
+        best = rank;
+        level = 0.08 + 0.92 * unit(mix_hash(h + 5u));
+      }
+    }
+  }
+  return level;
+}
+
+float pattern_factor(vec3 p, vec3 n) {
+  if (u_pattern == 0u) return 1.0;
+  vec3 a = abs(n);
+  int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  vec3 q = p / u_pattern_size;
+  if (u_pattern == 1u) {
+    ivec3 c = ivec3(floor(q));
+    return ((c.x + c.y + c.z) & 1) == 0 ? 1.0 : 0.15;
+  }
+  vec2 uv = axis == 0 ? q.yz : (axis == 1 ? q.xz : q.xy);
+  return random_shapes(uv, axis, u_pattern_seed);
+}
+
 void main() {
   vec3 n = normalize(cross(dFdx(v_position_optical), dFdy(v_position_optical)));
   float r = length(v_position_optical);
-  o_range = vec4(r, abs(dot(n, v_position_optical / r)), u_ids.y, u_ids.x);
+  vec3 to_camera = -v_position_optical / r;
+  o_range = vec4(r, abs(dot(n, to_camera)), u_ids.y, u_ids.x);
+  if (!u_shading) return;
+  if (dot(n, to_camera) < 0.0) n = -n;
+  vec3 n_object = cross(dFdx(v_position_object), dFdy(v_position_object));
+  vec3 albedo = u_albedo * pattern_factor(v_position_object, n_object);
+  vec3 s = u_sun_optical[v_layer];
+  float cos_sun = max(dot(n, s), 0.0);
+  vec3 radiance = albedo / kPi * u_sun_irradiance * (cos_sun + u_ambient);
+  if (cos_sun > 0.0 && u_specular > 0.0) {
+    vec3 h = normalize(s + to_camera);
+    float lobe = (u_shininess + 8.0) / (8.0 * kPi) * pow(max(dot(n, h), 0.0), u_shininess);
+    radiance += vec3(u_specular * lobe * u_sun_irradiance * cos_sun);
+  }
+  o_color = vec4(radiance, u_ir);
+  o_normal = vec4(n, v_position_optical.z);
 }
 )";
 
@@ -66,9 +160,21 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     clip_control_ = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
     if (clip_control_ == nullptr) throw std::runtime_error("OSMesa lacks glClipControl (GL 4.5)");
     program_ = link_gl_program(kVertexShader, kFragmentShader);
-    u_model_view_ = glGetUniformLocation(program_, "u_model_view");
-    u_projection_ = glGetUniformLocation(program_, "u_projection");
-    u_ids_ = glGetUniformLocation(program_, "u_ids");
+    const auto at = [this](const char* name) { return glGetUniformLocation(program_, name); };
+    u_model_view_ = at("u_model_view");
+    u_projection_ = at("u_projection");
+    u_ids_ = at("u_ids");
+    u_shading_ = at("u_shading");
+    u_sun_optical_ = at("u_sun_optical");
+    u_sun_irradiance_ = at("u_sun_irradiance");
+    u_ambient_ = at("u_ambient");
+    u_albedo_ = at("u_albedo");
+    u_specular_ = at("u_specular");
+    u_shininess_ = at("u_shininess");
+    u_pattern_ = at("u_pattern");
+    u_pattern_size_ = at("u_pattern_size");
+    u_pattern_seed_ = at("u_pattern_seed");
+    u_ir_ = at("u_ir");
   }
 
   ~GlRangeRenderer() override {
@@ -80,8 +186,8 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     }
     for (auto& c : cameras_) {
       glDeleteFramebuffers(1, &c.fbo);
-      glDeleteTextures(1, &c.color);
-      glDeleteRenderbuffers(1, &c.depth);
+      glDeleteTextures(static_cast<GLsizei>(c.color.size()), c.color.data());
+      glDeleteTextures(1, &c.depth);
     }
     glDeleteProgram(program_);
   }
@@ -114,35 +220,75 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
   }
 
   std::size_t add_camera(const PinholeCamera& camera) override {
+    RenderViewRequest request;
+    request.camera = camera;
+    return add_view(request);
+  }
+
+  std::uint32_t supported_channels() const override {
+    return kRangeSensorChannels | kShadingChannels;
+  }
+
+  std::size_t add_view(const RenderViewRequest& request) override {
+    if (request.layers < 1 || request.layers > kMaxLayers) {
+      throw std::invalid_argument("a render view has 1 or 2 layers");
+    }
     make_osmesa_context_current();
+    const PinholeCamera& camera = request.camera;
     Camera c;
     c.model = camera;
     c.projection = projection(camera);
+    c.layers = request.layers;
+    c.shading = (request.channels & kShadingChannels) != 0;
+    c.materials = request.materials;
+    c.lighting = request.lighting;
     glGenFramebuffers(1, &c.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, c.fbo);
-    glGenTextures(1, &c.color);
-    glBindTexture(GL_TEXTURE_2D, c.color);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, camera.width, camera.height);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
-    glGenRenderbuffers(1, &c.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, c.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, camera.width, camera.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, c.depth);
+    // Layered attachments: layer i is view i; the range image, then (shading) colour + IR and
+    // normal + depth.
+    c.color.resize(c.shading ? 3 : 1);
+    glGenTextures(static_cast<GLsizei>(c.color.size()), c.color.data());
+    std::vector<GLenum> draw_buffers;
+    for (std::size_t i = 0; i < c.color.size(); ++i) {
+      glBindTexture(GL_TEXTURE_2D_ARRAY, c.color[i]);
+      glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA32F, camera.width, camera.height, c.layers);
+      const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+      glFramebufferTexture(GL_FRAMEBUFFER, attachment, c.color[i], 0);
+      draw_buffers.push_back(attachment);
+    }
+    glDrawBuffers(static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+    glGenTextures(1, &c.depth);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, c.depth);
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_DEPTH_COMPONENT32F, camera.width, camera.height,
+                   c.layers);
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, c.depth, 0);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("range framebuffer incomplete");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    c.readback.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
+    c.readback.resize(c.color.size());
+    for (auto& buffer : c.readback) {
+      buffer.resize(static_cast<std::size_t>(camera.width) * camera.height * 4 * c.layers);
+    }
+    c.channels = kRangeSensorChannels | (request.channels & kShadingChannels);
     cameras_.push_back(std::move(c));
     return cameras_.size() - 1;
   }
 
   void render(std::size_t camera_index, const Eigen::Isometry3d& X_WC,
               IdealRangeImage& out) override {
+    IdealRangeImage* outs[1] = {&out};
+    render_layers(camera_index, &X_WC, outs, 1);
+  }
+
+  void render_layers(std::size_t camera_index, const Eigen::Isometry3d* X_WC,
+                     IdealRangeImage* const* out, int layers) override {
     using Clock = std::chrono::steady_clock;
     const Clock::time_point start = Clock::now();
     make_osmesa_context_current();
     Camera& camera = cameras_[camera_index];
+    if (layers != camera.layers) throw std::invalid_argument("render: wrong number of layers");
     const PinholeCamera& model = camera.model;
     glBindFramebuffer(GL_FRAMEBUFFER, camera.fbo);
     glViewport(0, 0, model.width, model.height);
@@ -157,47 +303,80 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glUseProgram(program_);
     glUniformMatrix4fv(u_projection_, 1, GL_FALSE, camera.projection.data());
-    const Eigen::Isometry3d X_CW = X_WC.inverse();
+    glUniform1i(u_shading_, camera.shading ? 1 : 0);
+    std::array<Eigen::Isometry3d, kMaxLayers> X_CW;
+    for (int i = 0; i < layers; ++i) X_CW[i] = X_WC[i].inverse();
+    if (camera.shading) {
+      std::array<float, 3 * kMaxLayers> sun{};
+      for (int i = 0; i < layers; ++i) {
+        const Eigen::Vector3f s =
+            (X_CW[i].linear() * camera.lighting.sun_direction_W.normalized()).cast<float>();
+        for (int k = 0; k < 3; ++k) sun[3 * i + k] = s[k];
+      }
+      glUniform3fv(u_sun_optical_, layers, sun.data());
+      glUniform1f(u_sun_irradiance_, static_cast<float>(camera.lighting.sun_irradiance_wpm2));
+      glUniform1f(u_ambient_, static_cast<float>(camera.lighting.ambient_fraction));
+    }
     stats_ = {};
+    stats_.layers = static_cast<std::size_t>(layers);
     for (const PlacedObject& object : objects_) {
       const Mesh& mesh = meshes_[object.mesh];
       // Compose in double so that large world coordinates keep their precision.
-      const Eigen::Isometry3d X_CO = X_CW * object.X_WO;
-      if (!sphere_in_frustum(model, X_CO * mesh.bounds.centre, mesh.bounds.radius_m)) {
+      std::array<Eigen::Isometry3d, kMaxLayers> X_CO;
+      bool visible = false, outside = true;
+      for (int i = 0; i < layers; ++i) {
+        X_CO[i] = X_CW[i] * object.X_WO;
+        const Eigen::Vector3d centre = X_CO[i] * mesh.bounds.centre;
+        visible = visible || sphere_in_frustum(model, centre, mesh.bounds.radius_m);
+        // Within near_m of its bounding sphere the camera may be inside the solid, or the near
+        // plane may cut it open: draw both sides.
+        outside = outside && centre.norm() > mesh.bounds.radius_m + model.near_m;
+      }
+      if (!visible) {
         ++stats_.objects_culled;
         continue;
       }
       ++stats_.objects_drawn;
-      // Within near_m of its bounding sphere the camera may be inside the solid, or the near
-      // plane may cut it open: draw both sides.
-      const bool outside = (X_CO * mesh.bounds.centre).norm() > mesh.bounds.radius_m + model.near_m;
       if (mesh.cull_face != GL_NONE && outside) {
         glEnable(GL_CULL_FACE);
         glCullFace(mesh.cull_face);
       } else {
         glDisable(GL_CULL_FACE);
       }
-      const Matrix4f model_view = X_CO.matrix().cast<float>();
-      glUniformMatrix4fv(u_model_view_, 1, GL_FALSE, model_view.data());
+      std::array<float, 16 * kMaxLayers> model_view{};
+      for (int i = 0; i < layers; ++i) {
+        const Matrix4f m = X_CO[i].matrix().cast<float>();
+        std::copy(m.data(), m.data() + 16, model_view.begin() + 16 * i);
+      }
+      glUniformMatrix4fv(u_model_view_, layers, GL_FALSE, model_view.data());
       glUniform2f(u_ids_, static_cast<float>(object.object_id),
                   static_cast<float>(object.material_index));
+      if (camera.shading) set_material_uniforms(camera, object.material_index);
       glBindVertexArray(mesh.vao);
-      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, layers);
     }
     glBindVertexArray(0);
     glFinish();  // the readback waits for the rasteriser anyway: this only splits the timing
     const Clock::time_point drawn = Clock::now();
-    glReadPixels(0, 0, model.width, model.height, GL_RGBA, GL_FLOAT, camera.readback.data());
+    for (std::size_t i = 0; i < camera.color.size(); ++i) {
+      glBindTexture(GL_TEXTURE_2D_ARRAY, camera.color[i]);
+      glGetTexImage(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA, GL_FLOAT, camera.readback[i].data());
+    }
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const Clock::time_point read = Clock::now();
-    out.resize(model.width, model.height);
-    const std::size_t n = out.range_m.size();
-    const float* px = camera.readback.data();
-    for (std::size_t i = 0; i < n; ++i, px += 4) {
-      out.range_m[i] = px[0];
-      out.cos_incidence[i] = px[1];
-      out.material_index[i] = static_cast<std::uint16_t>(px[2]);
-      out.object_id[i] = static_cast<std::uint32_t>(px[3]);
+    const std::size_t n = static_cast<std::size_t>(model.width) * model.height;
+    for (int layer = 0; layer < layers; ++layer) {
+      IdealRangeImage& image = *out[layer];
+      image.resize(model.width, model.height, camera.channels);
+      const float* px = camera.readback[0].data() + n * 4 * static_cast<std::size_t>(layer);
+      for (std::size_t i = 0; i < n; ++i, px += 4) {
+        image.range_m[i] = px[0];
+        image.cos_incidence[i] = px[1];
+        image.material_index[i] = static_cast<std::uint16_t>(px[2]);
+        image.object_id[i] = static_cast<std::uint32_t>(px[3]);
+      }
+      if (camera.shading) unpack_shading(camera, layer, n, image);
     }
     stats_.draw_s = std::chrono::duration<double>(drawn - start).count();
     stats_.readback_s = std::chrono::duration<double>(read - drawn).count();
@@ -205,6 +384,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
   }
 
  private:
+  static constexpr int kMaxLayers = 2;
   struct Mesh {
     GLuint vao = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
@@ -214,13 +394,50 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
   struct Camera {
     PinholeCamera model;
     Matrix4f projection;
-    GLuint fbo = 0, color = 0, depth = 0;
-    std::vector<float> readback;
+    int layers = 1;
+    bool shading = false;
+    std::uint32_t channels = kRangeSensorChannels;
+    std::vector<RenderMaterial> materials;
+    RenderLighting lighting;
+    GLuint fbo = 0, depth = 0;
+    std::vector<GLuint> color;                  ///< layered RGBA32F attachments
+    std::vector<std::vector<float>> readback;  ///< one per attachment, all layers
   };
+
+  void set_material_uniforms(const Camera& camera, std::uint16_t material_index) const {
+    static const RenderMaterial kDefault{};
+    const RenderMaterial& m =
+        material_index < camera.materials.size() ? camera.materials[material_index] : kDefault;
+    glUniform3f(u_albedo_, m.albedo_rgb.x(), m.albedo_rgb.y(), m.albedo_rgb.z());
+    glUniform1f(u_specular_, m.specular);
+    glUniform1f(u_shininess_, m.shininess);
+    glUniform1ui(u_pattern_, m.pattern);
+    glUniform1f(u_pattern_size_, m.pattern_size_m);
+    glUniform1ui(u_pattern_seed_, m.pattern_seed);
+    glUniform1f(u_ir_, m.ir_radiance);
+  }
+
+  static void unpack_shading(const Camera& camera, int layer, std::size_t n,
+                             IdealRangeImage& image) {
+    const std::size_t offset = n * 4 * static_cast<std::size_t>(layer);
+    const float* color = camera.readback[1].data() + offset;
+    const float* normal = camera.readback[2].data() + offset;
+    const bool want_color = !image.color_rgb.empty(), want_ir = !image.ir_radiance.empty();
+    const bool want_normal = !image.normal_optical.empty(), want_depth = !image.depth_z_m.empty();
+    for (std::size_t i = 0; i < n; ++i, color += 4, normal += 4) {
+      if (want_color) std::copy(color, color + 3, image.color_rgb.begin() + 3 * i);
+      if (want_ir) image.ir_radiance[i] = color[3];
+      if (want_normal) std::copy(normal, normal + 3, image.normal_optical.begin() + 3 * i);
+      if (want_depth) image.depth_z_m[i] = normal[3];
+    }
+  }
 
   PFNGLCLIPCONTROLPROC clip_control_ = nullptr;
   GLuint program_ = 0;
-  GLint u_model_view_ = -1, u_projection_ = -1, u_ids_ = -1;
+  GLint u_model_view_ = -1, u_projection_ = -1, u_ids_ = -1, u_shading_ = -1;
+  GLint u_sun_optical_ = -1, u_sun_irradiance_ = -1, u_ambient_ = -1, u_albedo_ = -1;
+  GLint u_specular_ = -1, u_shininess_ = -1, u_pattern_ = -1, u_pattern_size_ = -1;
+  GLint u_pattern_seed_ = -1, u_ir_ = -1;
   std::vector<Mesh> meshes_;
   std::vector<Camera> cameras_;
 };

@@ -2,6 +2,7 @@
 #include "interfaces/pinhole.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace vtr {
 
@@ -16,7 +17,7 @@ PinholeCamera pinhole_from_fov(int width, int height, double fov_horizontal_rad)
   return c;
 }
 
-void IdealRangeImage::resize(int new_width, int new_height) {
+void IdealRangeImage::resize(int new_width, int new_height, std::uint32_t channels) {
   width = new_width;
   height = new_height;
   const auto n = static_cast<std::size_t>(new_width) * static_cast<std::size_t>(new_height);
@@ -24,6 +25,25 @@ void IdealRangeImage::resize(int new_width, int new_height) {
   cos_incidence.resize(n);
   material_index.resize(n);
   object_id.resize(n);
+  const auto size_if = [&](std::vector<float>& buffer, std::uint32_t bit, std::size_t per_pixel) {
+    buffer.resize((channels & bit) != 0 ? n * per_pixel : 0);
+  };
+  size_if(color_rgb, kRenderColor, 3);
+  size_if(ir_radiance, kRenderIrRadiance, 1);
+  size_if(normal_optical, kRenderNormal, 3);
+  size_if(depth_z_m, kRenderDepth, 1);
+}
+
+std::size_t RangeRenderer::add_view(const RenderViewRequest& request) {
+  if ((request.channels & ~kRangeSensorChannels) != 0 || request.layers != 1) {
+    throw std::invalid_argument("this renderer draws one-layer range views only");
+  }
+  return add_camera(request.camera);
+}
+
+void RangeRenderer::render_layers(std::size_t view, const Eigen::Isometry3d* X_WC,
+                                  IdealRangeImage* const* out, int layers) {
+  for (int i = 0; i < layers; ++i) render(view, X_WC[i], *out[i]);
 }
 
 std::size_t PlacedObjectRenderer::add_object(std::size_t mesh, std::uint32_t object_id,

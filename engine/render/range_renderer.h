@@ -27,7 +27,28 @@ struct PinholeCamera {
 /// Pinhole camera of a given size and horizontal field of view with square pixels, centred.
 PinholeCamera pinhole_from_fov(int width, int height, double fov_horizontal_rad);
 
-/// The geometric (noise-free) image. Row-major, row 0 at the top.
+/// Image channels a view can ask for (bit flags).
+enum RenderChannel : std::uint32_t {
+  kRenderRange = 1u << 0,         ///< radial range to the first surface, metres
+  kRenderCosIncidence = 1u << 1,  ///< |cos| of the angle between ray and surface normal
+  kRenderMaterial = 1u << 2,      ///< renderer material index of the surface
+  kRenderObjectId = 1u << 3,      ///< object id of the surface (body index + 1)
+  kRenderColor = 1u << 4,         ///< linear RGB radiance of the shaded surface, W m^-2 sr^-1
+  kRenderIrRadiance = 1u << 5,    ///< in-band thermal radiance leaving the surface, W m^-2 sr^-1
+  kRenderNormal = 1u << 6,        ///< unit surface normal in the optical frame, facing the camera
+  kRenderDepth = 1u << 7,         ///< z-depth along the optical axis, metres; 0 = no hit
+};
+
+/// Every channel of IdealRangeImage that a range sensor uses.
+inline constexpr std::uint32_t kRangeSensorChannels =
+    kRenderRange | kRenderCosIncidence | kRenderMaterial | kRenderObjectId;
+
+/// The shading channels (a camera's): they need RenderViewRequest::materials and lighting.
+inline constexpr std::uint32_t kShadingChannels =
+    kRenderColor | kRenderIrRadiance | kRenderNormal | kRenderDepth;
+
+/// The geometric (noise-free) image. Row-major, row 0 at the top. The range buffers are always
+/// sized; the shading buffers only when their channel is asked for (else empty).
 struct IdealRangeImage {
   int width = 0;
   int height = 0;
@@ -35,9 +56,51 @@ struct IdealRangeImage {
   std::vector<float> cos_incidence;           ///< |cos| of the angle between ray and surface normal
   std::vector<std::uint16_t> material_index;  ///< renderer material index of the surface hit
   std::vector<std::uint32_t> object_id;       ///< object id of the surface hit; 0 = no hit
+  std::vector<float> color_rgb;       ///< kRenderColor: linear RGB radiance, 3 per pixel, W m^-2 sr^-1
+  std::vector<float> ir_radiance;     ///< kRenderIrRadiance: in-band radiance, W m^-2 sr^-1
+  std::vector<float> normal_optical;  ///< kRenderNormal: unit normal (x, y, z), 3 per pixel
+  std::vector<float> depth_z_m;       ///< kRenderDepth: z along the optical axis, m; 0 = no hit
 
-  /// Sizes every buffer for width x height (no-op when already that size).
-  void resize(int new_width, int new_height);
+  /// Sizes the range buffers for width x height, and the shading buffers that `channels` asks for
+  /// (the others are emptied). No-op for a buffer already that size.
+  void resize(int new_width, int new_height, std::uint32_t channels = kRangeSensorChannels);
+};
+
+/// How a surface looks to the shading channels; one per renderer material index.
+struct RenderMaterial {
+  Eigen::Vector3f albedo_rgb{0.7f, 0.7f, 0.7f};  ///< linear diffuse albedo, 0..1 each
+  float specular = 0.0f;            ///< Blinn-Phong specular reflectance k_s, 0..1
+  float shininess = 32.0f;          ///< Blinn-Phong exponent m (normalised by (m + 8) / 8 pi)
+  std::uint32_t pattern = 0;        ///< 0 none, 1 checker, 2 random shapes (RenderPattern)
+  float pattern_size_m = 0.05f;     ///< checker square / random-shape feature size, metres
+  std::uint32_t pattern_seed = 0;   ///< seed of the random shapes
+  float ir_radiance = 0.0f;         ///< in-band radiance for kRenderIrRadiance, W m^-2 sr^-1
+};
+
+/// RenderMaterial::pattern values: textures computed in the body's own frame (triplanar), so any
+/// shape gets them and they move with the body.
+enum RenderPattern : std::uint32_t {
+  kPatternNone = 0,          ///< the plain albedo
+  kPatternChecker = 1,       ///< 3-D checker of pattern_size_m cubes: albedo or 0.15 albedo
+  kPatternRandomShapes = 2,  ///< seeded discs and squares of random grey levels (seed 003)
+};
+
+/// The sun and the sky for the colour channel.
+struct RenderLighting {
+  Eigen::Vector3d sun_direction_W{0.0, 0.0, 1.0};  ///< unit vector towards the sun, world frame
+  double sun_irradiance_wpm2 = 1000.0;  ///< sun irradiance on a surface facing it, W m^-2
+  double ambient_fraction = 0.2;        ///< sky irradiance as a fraction of the sun's, >= 0
+};
+
+/// What a sensor asks for: a pinhole camera, the channels it needs and, for the shading
+/// channels, the materials and the light. `layers` views of the same camera (a stereo pair)
+/// render in one pass.
+struct RenderViewRequest {
+  PinholeCamera camera;                           ///< size, intrinsics, near / far
+  std::uint32_t channels = kRangeSensorChannels;  ///< RenderChannel bits
+  int layers = 1;                                 ///< 1 (mono) or 2 (stereo pair)
+  std::vector<RenderMaterial> materials;          ///< by renderer material index
+  RenderLighting lighting;                        ///< sun and sky (kRenderColor)
 };
 
 /// Counters of the last render call.
@@ -47,6 +110,7 @@ struct RenderStats {
   double draw_s = 0;               ///< wall time to issue and finish the draws, seconds
   double readback_s = 0;           ///< wall time of the pixel readback, seconds
   double unpack_s = 0;             ///< wall time to unpack into the IdealRangeImage, seconds
+  std::size_t layers = 0;          ///< views drawn in the pass (2 for a stereo pair)
 };
 
 /// A scene of meshes placed as objects, seen by any number of cameras.
@@ -65,6 +129,16 @@ class RangeRenderer {
   virtual std::size_t add_camera(const PinholeCamera& camera) = 0;
   /// Renders camera `camera` placed at X_WC (pose of its optical frame in the world) into `out`.
   virtual void render(std::size_t camera, const Eigen::Isometry3d& X_WC, IdealRangeImage& out) = 0;
+  /// The RenderChannel bits this renderer can produce.
+  virtual std::uint32_t supported_channels() const { return kRangeSensorChannels; }
+  /// Registers a view; returns its handle (shared with add_camera's). The default serves
+  /// one-layer views of the range channels through add_camera; throws std::invalid_argument for
+  /// anything else.
+  virtual std::size_t add_view(const RenderViewRequest& request);
+  /// Renders the `layers` poses of view `view` (X_WC[i] into *out[i]) in one pass. The default
+  /// renders them one by one.
+  virtual void render_layers(std::size_t view, const Eigen::Isometry3d* X_WC,
+                             IdealRangeImage* const* out, int layers);
   /// Counters of the last render() call.
   virtual RenderStats last_stats() const = 0;
 };

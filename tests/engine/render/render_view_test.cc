@@ -41,9 +41,15 @@ TEST(RenderView, ChannelNamesListEverySetBitInOrder) {
 
 TEST(RenderView, UndefinedBitsHaveNoName) {
   EXPECT_EQ(render_channel_names(0), "");
-  EXPECT_EQ(render_channel_names(1u << 4), "");
-  EXPECT_EQ(render_channel_names(0xFFFFFFF0u), "");
-  EXPECT_EQ(render_channel_names(0xFFFFFFF0u | kRenderMaterial), "material");
+  EXPECT_EQ(render_channel_names(1u << 8), "");
+  EXPECT_EQ(render_channel_names(0xFFFFFF00u), "");
+  EXPECT_EQ(render_channel_names(0xFFFFFF00u | kRenderMaterial), "material");
+}
+
+TEST(RenderView, ShadingChannelsAreNamed) {
+  EXPECT_EQ(render_channel_names(kShadingChannels), "color, ir_radiance, normal, depth");
+  EXPECT_EQ(render_channel_names(kRangeSensorChannels | kRenderDepth),
+            "range, cos_incidence, material, object_id, depth");
 }
 
 TEST(RenderView, DefaultJobRendersNothingAtTheIdentityPose) {
