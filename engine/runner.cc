@@ -119,12 +119,13 @@ class SensorSet {
   void capture_due(World& world) {
     for (std::size_t i = 0; i < sensors_.size(); ++i) {
       SimSensor& sensor = *sensors_[i];
-      if (world.step_index() % sensor.stride_steps() != 0) continue;
+      if (!sensor.due_at(world.step_index())) continue;
       sensor.capture(world);
+      if (world.step_index() % sensor.stride_steps() != 0) continue;  // a skewed second image
       const auto asked =
           static_cast<std::int64_t>(std::floor(world.time_s() / sensor.period_s() + 1e-6) + 1);
       const std::int64_t missed =
-          asked - static_cast<std::int64_t>(sensor.frame_count()) - skipped_[i];
+          asked - static_cast<std::int64_t>(sensor.frames_triggered()) - skipped_[i];
       if (missed > 0) {
         skipped_[i] += missed;
         world.warnings().warn(

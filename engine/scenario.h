@@ -58,11 +58,30 @@ struct WindSpec {
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
 };
 
-/// Everything outside the bodies: the environment owns the air (engine/air_mass.h).
+/// The sun and the sky that cameras see (environment.lighting).
+struct LightingSpec {
+  double sun_azimuth_deg = 135.0;   ///< sun direction from world +x, counter-clockwise to +y, deg
+  double sun_elevation_deg = 45.0;  ///< sun above the world x-y plane, degrees
+  double sun_irradiance_wpm2 = 1000.0;  ///< sun irradiance on a surface facing it, W m^-2
+  double ambient_fraction = 0.2;        ///< sky irradiance as a fraction of the sun's, >= 0
+};
+
+/// Everything outside the bodies: the environment owns the air (engine/air_mass.h) and the light.
 struct EnvironmentSpec {
   AtmosphereSpec atmosphere;
   WindSpec wind;
   TurbulenceSpec turbulence;
+  LightingSpec lighting;
+  double sky_temperature_k = 230.0;  ///< effective LWIR sky temperature reflected by surfaces, K
+};
+
+/// A texture computed in the body's own frame (materials.NAME.pattern).
+struct PatternSpec {
+  std::string type = "none";         ///< none | checker | random_shapes
+  double feature_size_m = 0.05;      ///< random_shapes: size of one shape cell, metres
+  double square_m = 0.1;             ///< checker: edge of one square (cube), metres
+  std::int64_t seed = 0;             ///< random_shapes: seed of the shapes
+  double emissivity_contrast = 0.0;  ///< IR: the darkest paint's emissivity is (1 - this) eps
 };
 
 /// Surface properties used by physics (friction, restitution) and sensors (the rest).
@@ -72,6 +91,9 @@ struct MaterialSpec {
   Eigen::Vector3d color_rgb{0.7, 0.7, 0.7};  ///< linear RGB albedo, 0..1 each
   double emissivity = 0.9;                   ///< thermal emissivity, 0..1
   double temperature_k = 293.15;             ///< surface temperature, kelvin
+  double specular = 0.0;                     ///< Blinn-Phong specular reflectance, 0..1 (EO)
+  double shininess = 32.0;                   ///< Blinn-Phong exponent, >= 1 (EO)
+  PatternSpec pattern;                       ///< texture in the body frame (EO)
   double friction = 0.5;                     ///< Coulomb friction coefficient (>= 0)
   double restitution = 0.0;                  ///< coefficient of restitution, 0..1
 };

@@ -35,6 +35,29 @@ MaterialSpec load_material(const ConfigNode& node, const MaterialSpec& base) {
   check_unit_interval(node, "emissivity", m.emissivity);
   m.temperature_k = node.get<double>("temperature_k", base.temperature_k);
   node.check(m.temperature_k > 0.0, "temperature_k", "must be > 0 K");
+  m.specular = node.get<double>("specular", base.specular);
+  check_unit_interval(node, "specular", m.specular);
+  m.shininess = node.get<double>("shininess", base.shininess);
+  node.check(m.shininess >= 1.0 && m.shininess <= 10000.0, "shininess", "must be within [1, 1e4]");
+  m.pattern = base.pattern;
+  if (node.has("pattern")) {
+    const ConfigNode pattern = node.child("pattern");
+    pattern.expect_map();
+    m.pattern.type = parse_choice(pattern.child("type"), {"none", "checker", "random_shapes"});
+    m.pattern.feature_size_m = pattern.get<double>("feature_size_m", m.pattern.feature_size_m);
+    pattern.check(m.pattern.feature_size_m >= 1e-4 && m.pattern.feature_size_m <= 100.0,
+                  "feature_size_m", "must be within [1e-4, 100] metres");
+    m.pattern.square_m = pattern.get<double>("square_m", m.pattern.square_m);
+    pattern.check(m.pattern.square_m >= 1e-4 && m.pattern.square_m <= 100.0, "square_m",
+                  "must be within [1e-4, 100] metres");
+    m.pattern.seed = pattern.get<std::int64_t>("seed", m.pattern.seed);
+    pattern.check(m.pattern.seed >= 0 && m.pattern.seed <= 0xFFFFFFFFll, "seed",
+                  "must be a whole number in [0, 4294967295]");
+    m.pattern.emissivity_contrast =
+        pattern.get<double>("emissivity_contrast", m.pattern.emissivity_contrast);
+    check_unit_interval(pattern, "emissivity_contrast", m.pattern.emissivity_contrast);
+    pattern.reject_unknown_keys();
+  }
   m.friction = node.get<double>("friction", base.friction);
   node.check(m.friction >= 0.0, "friction", "must be >= 0");
   m.restitution = node.get<double>("restitution", base.restitution);
@@ -124,6 +147,25 @@ EnvironmentSpec load_environment(const ConfigNode& node) {
     e.turbulence.severity =
         parse_choice(turbulence.child("severity"), {"light", "moderate", "severe"});
   turbulence.reject_unknown_keys();
+  const ConfigNode lighting = node.child_or_null("lighting");
+  lighting.expect_map();
+  LightingSpec& l = e.lighting;
+  l.sun_azimuth_deg = lighting.get<double>("sun_azimuth_deg", l.sun_azimuth_deg);
+  lighting.check(l.sun_azimuth_deg >= -360.0 && l.sun_azimuth_deg <= 360.0, "sun_azimuth_deg",
+                 "must be within [-360, 360] degrees");
+  l.sun_elevation_deg = lighting.get<double>("sun_elevation_deg", l.sun_elevation_deg);
+  lighting.check(l.sun_elevation_deg >= -90.0 && l.sun_elevation_deg <= 90.0, "sun_elevation_deg",
+                 "must be within [-90, 90] degrees");
+  l.sun_irradiance_wpm2 = lighting.get<double>("sun_irradiance_wpm2", l.sun_irradiance_wpm2);
+  lighting.check(l.sun_irradiance_wpm2 >= 0.0 && l.sun_irradiance_wpm2 <= 1e5,
+                 "sun_irradiance_wpm2", "must be within [0, 1e5] W/m^2");
+  l.ambient_fraction = lighting.get<double>("ambient_fraction", l.ambient_fraction);
+  lighting.check(l.ambient_fraction >= 0.0 && l.ambient_fraction <= 10.0, "ambient_fraction",
+                 "must be within [0, 10]");
+  lighting.reject_unknown_keys();
+  e.sky_temperature_k = node.get<double>("sky_temperature_k", e.sky_temperature_k);
+  node.check(e.sky_temperature_k >= 3.0 && e.sky_temperature_k <= 400.0, "sky_temperature_k",
+             "must be within [3, 400] K");
   node.reject_unknown_keys();
   return e;
 }

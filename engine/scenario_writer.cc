@@ -85,6 +85,15 @@ void emit_material(YAML::Emitter& out, const std::string& name, const MaterialSp
   emit_vector(out, m.color_rgb);
   out << YAML::Key << "emissivity" << YAML::Value << format_number(m.emissivity);
   out << YAML::Key << "temperature_k" << YAML::Value << format_number(m.temperature_k);
+  out << YAML::Key << "specular" << YAML::Value << format_number(m.specular);
+  out << YAML::Key << "shininess" << YAML::Value << format_number(m.shininess);
+  out << YAML::Key << "pattern" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << m.pattern.type;
+  out << YAML::Key << "feature_size_m" << YAML::Value << format_number(m.pattern.feature_size_m);
+  out << YAML::Key << "square_m" << YAML::Value << format_number(m.pattern.square_m);
+  out << YAML::Key << "seed" << YAML::Value << m.pattern.seed;
+  out << YAML::Key << "emissivity_contrast" << YAML::Value
+      << format_number(m.pattern.emissivity_contrast) << YAML::EndMap;
   out << YAML::Key << "friction" << YAML::Value << format_number(m.friction);
   out << YAML::Key << "restitution" << YAML::Value << format_number(m.restitution);
   out << YAML::EndMap;
@@ -173,6 +182,16 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << YAML::Key << "turbulence" << YAML::Value << YAML::BeginMap << YAML::Key << "model"
       << YAML::Value << s.environment.turbulence.model << YAML::Key << "severity" << YAML::Value
       << s.environment.turbulence.severity << YAML::EndMap;
+  const LightingSpec& light = s.environment.lighting;
+  out << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "sun_azimuth_deg" << YAML::Value << format_number(light.sun_azimuth_deg);
+  out << YAML::Key << "sun_elevation_deg" << YAML::Value << format_number(light.sun_elevation_deg);
+  out << YAML::Key << "sun_irradiance_wpm2" << YAML::Value
+      << format_number(light.sun_irradiance_wpm2);
+  out << YAML::Key << "ambient_fraction" << YAML::Value << format_number(light.ambient_fraction);
+  out << YAML::EndMap;
+  out << YAML::Key << "sky_temperature_k" << YAML::Value
+      << format_number(s.environment.sky_temperature_k);
   out << YAML::EndMap;
   out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, material] : s.materials) emit_material(out, name, material);

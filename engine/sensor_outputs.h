@@ -11,6 +11,8 @@
 #include <typeindex>
 #include <vector>
 
+#include "interfaces/camera_frame.h"
+#include "interfaces/camera_truth.h"
 #include "interfaces/frames.h"
 #include "interfaces/lidar_truth.h"
 
@@ -30,6 +32,18 @@ struct OutputKind<FlashLidarFrame> {
 template <>
 struct OutputKind<FlashLidarTruth> {
   static constexpr const char* name = "lidar_truth";
+};
+
+/// A mono or stereo camera frame as the flight code gets it.
+template <>
+struct OutputKind<StereoCameraFrame> {
+  static constexpr const char* name = "camera_frame";
+};
+
+/// The ground truth of that frame (simulator only).
+template <>
+struct OutputKind<CameraTruth> {
+  static constexpr const char* name = "camera_truth";
 };
 
 /// The outputs of one sensor: kind -> the sensor's buffer holding the latest value. The buffers

@@ -25,12 +25,19 @@ class SimSensor {
   virtual const std::string& name() const = 0;
   /// Physics steps between two frames (rate_hz divides 1/dt_s).
   virtual std::int64_t stride_steps() const = 0;
-  /// Takes one frame of the world as it is now (and records it if asked to).
+  /// True when the sensor captures at physics step `step`: every stride_steps() by default; a
+  /// stereo camera with a trigger skew also at the right image's step.
+  virtual bool due_at(std::int64_t step) const { return step % stride_steps() == 0; }
+  /// Takes one frame of the world as it is now (and records it if asked to); called at every
+  /// step due_at() names.
   virtual void capture(const World& world) = 0;
   /// Completes the sensor's files (index.csv, ...). Called once, also after a failed run.
   virtual void finish() = 0;
-  /// Frames taken so far.
+  /// Frames completed (published) so far.
   virtual std::uint64_t frame_count() const = 0;
+  /// Frames started so far: frame_count() plus one while a skewed stereo frame waits for its
+  /// right image.
+  virtual std::uint64_t frames_triggered() const { return frame_count(); }
   /// Time between two frames, seconds.
   virtual double period_s() const = 0;
   /// Pose of the sensor's optical frame (x right, y down, z forward) in the world now, metres.

@@ -33,14 +33,14 @@ struct CameraImage {
 /// K and D per camera (D = k1, k2, p1, p2, k3), and R, T taking a point from the left camera's
 /// optical frame to the right's: X_right = R X_left + T (metres). A mono camera has only K1, D1.
 struct StereoCalibration {
-  int width = 0;                                          ///< image columns, pixels
-  int height = 0;                                         ///< image rows, pixels
-  Eigen::Matrix3d K1 = Eigen::Matrix3d::Identity();       ///< left intrinsics, pixels
+  int width = 0;                                     ///< image columns, pixels
+  int height = 0;                                    ///< image rows, pixels
+  Eigen::Matrix3d K1 = Eigen::Matrix3d::Identity();  ///< left intrinsics, pixels
   Eigen::Matrix<double, 5, 1> D1 = Eigen::Matrix<double, 5, 1>::Zero();  ///< left distortion
-  Eigen::Matrix3d K2 = Eigen::Matrix3d::Identity();       ///< right intrinsics, pixels
+  Eigen::Matrix3d K2 = Eigen::Matrix3d::Identity();  ///< right intrinsics, pixels
   Eigen::Matrix<double, 5, 1> D2 = Eigen::Matrix<double, 5, 1>::Zero();  ///< right distortion
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();        ///< left -> right rotation
-  Eigen::Vector3d T = Eigen::Vector3d::Zero();            ///< left -> right translation, metres
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();                       ///< left -> right rotation
+  Eigen::Vector3d T = Eigen::Vector3d::Zero();  ///< left -> right translation, metres
 };
 
 /// One frame of a mono or stereo camera as the flight code gets it. The left camera is the

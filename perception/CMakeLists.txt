@@ -1,4 +1,28 @@
-# Flight code: Eigen and vtr_interfaces only (checked by vtr_check_flight_code_dependencies).
+# Flight code: Eigen, OpenCV, one point-cloud library (Open3D) and vtr_interfaces only (checked by
+# vtr_check_flight_code_dependencies in the root CMakeLists.txt).
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
+# Open3D 0.16 (Debian libopen3d-dev): ICP, FPFH and Fast Global Registration. Its imported target
+# brings only Eigen and fmt; kept PRIVATE so that its headers stay out of perception's headers.
+find_package(Open3D REQUIRED)
+# Open3D's target evaluates $<TARGET_PROPERTY:Open3D::Open3D,TYPE> in every consumer (its
+# INTERFACE_LINK_OPTIONS), so the imported targets must be visible from the folders whose
+# programs link vtr_perception (tests/, apps/, bench/, ...): promote them to global.
+foreach(imported Open3D::Open3D Open3D::3rdparty_eigen3 Open3D::3rdparty_fmt fmt::fmt)
+  if(TARGET ${imported})
+    get_target_property(already_global ${imported} IMPORTED_GLOBAL)
+    if(NOT already_global)
+      set_target_properties(${imported} PROPERTIES IMPORTED_GLOBAL TRUE)
+    endif()
+  endif()
+endforeach()
+# GNU OpenMP, the runtime libOpen3D.so itself uses: cloud_registration.cc calls
+# omp_set_num_threads on it to make Open3D's ICP deterministic (see the comment there). Linked by
+# path for both g++ and clang++, never through -fopenmp, which under clang would mean libomp.
+find_library(VTR_GOMP_LIBRARY NAMES libgomp.so.1 gomp REQUIRED)
+
 vtr_library(vtr_perception circle_fit.cc drogue_centre.cc lidar_point_cloud.cc
-  pixel_projection.cc)
-target_link_libraries(vtr_perception PUBLIC vtr_interfaces Eigen3::Eigen)
+  pixel_projection.cc stereo_rectifier.cc stereo_disparity.cc stereo_cloud.cc
+  cloud_registration.cc equivalence_ratio.cc)
+# opencv_core is public: the stereo headers take and return cv::Mat.
+target_link_libraries(vtr_perception PUBLIC vtr_interfaces Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc opencv_calib3d Open3D::Open3D ${VTR_GOMP_LIBRARY})

@@ -3,6 +3,7 @@
 #include "pipelines/ground_test_pipeline.h"
 #include "pipelines/hose_trail_monitor.h"
 #include "pipelines/probe_drogue_approach.h"
+#include "pipelines/stereo_pose_pipeline.h"
 
 namespace vtr {
 
@@ -10,6 +11,7 @@ void register_builtin_pipelines(Extensions& extensions) {
   register_drogue_ground_test(extensions);
   register_hose_trail(extensions);
   register_probe_drogue_approach(extensions);
+  register_stereo_pose(extensions);
 }
 
 }  // namespace vtr

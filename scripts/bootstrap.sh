@@ -18,6 +18,7 @@ packages=(
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtinygltf-dev libstb-dev libpng-dev libassimp-dev libosmesa6-dev libplplot-dev plplot-driver-cairo
   libboost-dev libpcg-cpp-dev libgtest-dev libbenchmark-dev clang-format
+  libopencv-dev libopen3d-dev
 )
 # The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test)
 # and smoke-runs every benchmark, the MuJoCo peer included (bench/CMakeLists.txt).

@@ -1,11 +1,13 @@
 #include "sensors/builtin_sensors.h"
 
+#include "sensors/camera_sensor.h"
 #include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 
 void register_builtin_sensors(Extensions& extensions) {
   register_flash_lidar(extensions);
+  register_camera(extensions);
 }
 
 }  // namespace vtr

@@ -5,6 +5,7 @@
 #include "engine/scenario.h"
 #include "engine/scenario_writer.h"
 #include "interfaces/units.h"
+#include "sensors/frame_rate.h"
 
 namespace vtr {
 namespace {
@@ -12,11 +13,6 @@ namespace {
 double vertical_fov_for_square_pixels(double fov_h_deg, int width, int height) {
   const double half_h = fov_h_deg * kPi / 360.0;
   return 2.0 * std::atan(std::tan(half_h) * height / width) * 180.0 / kPi;
-}
-
-bool divides_physics_rate(double rate_hz, double dt_s) {
-  const double steps = 1.0 / (rate_hz * dt_s);
-  return rate_hz > 0 && steps >= 1.0 - 1e-9 && std::abs(steps - std::round(steps)) < 1e-6;
 }
 
 void visit_laser(ParamVisitor& v, LidarLaserParams& l) {

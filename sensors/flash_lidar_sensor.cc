@@ -36,8 +36,10 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
   mount_.p_BM_m = params_.mount_xyz_m;
   mount_.R_BM = quaternion_from_rpy_deg(params_.mount_rpy_deg);
   stride_ = std::llround(1.0 / (params_.rate_hz * runtime.scenario.physics.dt_s));
-  render_jobs_ = {{runtime.add_render_view({geometry_.render, kRangeSensorChannels}),
-                   Eigen::Isometry3d::Identity(), &rendered_}};
+  RenderViewRequest request;
+  request.camera = geometry_.render;
+  request.channels = kRangeSensorChannels;
+  render_jobs_ = {{runtime.add_render_view(request), Eigen::Isometry3d::Identity(), &rendered_, 0}};
   for (const auto& material_name : runtime.material_names) {
     const MaterialSpec& m = runtime.scenario.materials.at(material_name);
     materials_.push_back({m.reflectivity, m.retroreflective});

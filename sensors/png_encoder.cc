@@ -24,7 +24,8 @@ constexpr int kRowFilter = PNG_FILTER_NONE;
 
 // libpng reports failure by longjmp; no C++ object with a destructor lives in this frame, and the
 // output string belongs to the caller.
-bool encode(const unsigned char* pixels, int width, int height, int channels, std::string* out) {
+bool encode(const unsigned char* pixels, int width, int height, int channels, int bit_depth,
+            std::string* out) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -36,12 +37,15 @@ bool encode(const unsigned char* pixels, int width, int height, int channels, st
                      : channels == 3 ? PNG_COLOR_TYPE_RGB
                                      : PNG_COLOR_TYPE_RGB_ALPHA;
   png_set_write_fn(png, out, append_to_string, no_flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               colour, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+               bit_depth, colour, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, kZlibLevel);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, kRowFilter);
   png_write_info(png, info);
-  const std::size_t stride = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
+  if (bit_depth == 16) png_set_swap(png);  // our samples are little-endian, PNG's big-endian
+  const std::size_t stride = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels) *
+                             static_cast<std::size_t>(bit_depth / 8);
   for (int row = 0; row < height; ++row)
     png_write_row(png, pixels + static_cast<std::size_t>(row) * stride);
   png_write_end(png, nullptr);
@@ -60,8 +64,20 @@ std::string png_bytes(const std::vector<unsigned char>& pixels, int width, int h
   }
   std::string out;
   out.reserve(pixels.size() / 4 + 1024);
-  if (!encode(pixels.data(), width, height, channels, &out))
+  if (!encode(pixels.data(), width, height, channels, 8, &out))
     throw std::runtime_error("png_bytes: libpng could not encode the image");
+  return out;
+}
+
+std::string png16_gray_bytes(const std::vector<std::uint16_t>& pixels, int width, int height) {
+  if (width <= 0 || height <= 0 ||
+      pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    throw std::runtime_error("png16_gray_bytes: image sizes do not match its pixels");
+  }
+  std::string out;
+  out.reserve(pixels.size() + 1024);
+  if (!encode(reinterpret_cast<const unsigned char*>(pixels.data()), width, height, 1, 16, &out))
+    throw std::runtime_error("png16_gray_bytes: libpng could not encode the image");
   return out;
 }
 

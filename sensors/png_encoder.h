@@ -3,6 +3,7 @@
 // filter instead of searching for the smallest file.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,5 +14,9 @@ namespace vtr {
 /// libpng fails (out of memory) or the sizes do not match.
 std::string png_bytes(const std::vector<unsigned char>& pixels, int width, int height,
                       int channels = 3);
+
+/// PNG file bytes of a 16-bit grey image (IR counts, BOP depth), row-major, width * height
+/// samples. Throws std::runtime_error when libpng fails or the sizes do not match.
+std::string png16_gray_bytes(const std::vector<std::uint16_t>& pixels, int width, int height);
 
 }  // namespace vtr

@@ -73,6 +73,9 @@ endif()
 
 # Rendering tests: OSMesa runs on the CPU, so they stay in the default run.
 vtr_test(gl_range_renderer_test engine/render/gl_range_renderer_test.cc LIBS vtr_engine LABELS render)
+vtr_test(gl_shading_test engine/render/gl_shading_test.cc LIBS vtr_engine LABELS render)
+vtr_test(frame_rate_test sensors/frame_rate_test.cc LIBS vtr_sensors)
+vtr_test(pose_error_test pipelines/pose_error_test.cc LIBS vtr_pipelines)
 vtr_test(mesh_closure_test engine/render/mesh_closure_test.cc LIBS vtr_engine LABELS unit)
 vtr_test(flash_lidar_model_test sensors/flash_lidar_model_test.cc LIBS vtr_sensors)
 vtr_test(lidar_frame_io_test sensors/lidar_frame_io_test.cc LIBS vtr_sensors)
@@ -186,3 +189,22 @@ vtr_test(yaml_checks_test engine/yaml_checks_test.cc LIBS vtr_engine)
 # Fuzz regressions: tests/data/fuzz/ and the seed corpora through the fuzz targets (label
 # fuzz-regression; the libFuzzer build is the preset fuzz, tests/fuzz/CMakeLists.txt).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
+
+# perception: stereo and registration (issue 16)
+vtr_test(stereo_rectifier_test perception/stereo_rectifier_test.cc LIBS vtr_perception)
+vtr_test(stereo_disparity_test perception/stereo_disparity_test.cc LIBS vtr_perception)
+vtr_test(stereo_cloud_test perception/stereo_cloud_test.cc LIBS vtr_perception)
+vtr_test(cloud_registration_test perception/cloud_registration_test.cc LIBS vtr_perception)
+vtr_test(equivalence_ratio_test perception/equivalence_ratio_test.cc LIBS vtr_perception)
+
+# sensors: cameras (issue 16)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
+vtr_test(planck_band_test sensors/planck_band_test.cc LIBS vtr_sensors)
+vtr_test(camera_radiometry_test sensors/camera_radiometry_test.cc LIBS vtr_sensors)
+vtr_test(camera_distortion_test sensors/camera_distortion_test.cc LIBS vtr_sensors opencv_core opencv_calib3d)
+vtr_test(camera_sensor_test sensors/camera_sensor_test.cc
+         LIBS vtr_test_support vtr_perception opencv_core opencv_imgproc opencv_imgcodecs LABELS render)
+vtr_test(camera_params_test sensors/camera_params_test.cc LIBS vtr_test_support)
+vtr_test(pseudo_receiver_test models/pseudo_receiver_test.cc LIBS vtr_test_support)
+vtr_test(stereo_pose_pipeline_test pipelines/stereo_pose_pipeline_test.cc LIBS vtr_test_support
+         LABELS integration)

@@ -5,8 +5,8 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -59,6 +59,7 @@ uniform uint u_pattern;
 uniform float u_pattern_size;
 uniform uint u_pattern_seed;
 uniform float u_ir;
+uniform float u_ir_dark;
 layout(location = 0) out vec4 o_range;
 layout(location = 1) out vec4 o_color;
 layout(location = 2) out vec4 o_normal;
@@ -123,7 +124,8 @@ void main() {
   if (!u_shading) return;
   if (dot(n, to_camera) < 0.0) n = -n;
   vec3 n_object = cross(dFdx(v_position_object), dFdy(v_position_object));
-  vec3 albedo = u_albedo * pattern_factor(v_position_object, n_object);
+  float pattern = pattern_factor(v_position_object, n_object);
+  vec3 albedo = u_albedo * pattern;
   vec3 s = u_sun_optical[v_layer];
   float cos_sun = max(dot(n, s), 0.0);
   vec3 radiance = albedo / kPi * u_sun_irradiance * (cos_sun + u_ambient);
@@ -132,7 +134,7 @@ void main() {
     float lobe = (u_shininess + 8.0) / (8.0 * kPi) * pow(max(dot(n, h), 0.0), u_shininess);
     radiance += vec3(u_specular * lobe * u_sun_irradiance * cos_sun);
   }
-  o_color = vec4(radiance, u_ir);
+  o_color = vec4(radiance, mix(u_ir_dark, u_ir, pattern));
   o_normal = vec4(n, v_position_optical.z);
 }
 )";
@@ -175,6 +177,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     u_pattern_size_ = at("u_pattern_size");
     u_pattern_seed_ = at("u_pattern_seed");
     u_ir_ = at("u_ir");
+    u_ir_dark_ = at("u_ir_dark");
   }
 
   ~GlRangeRenderer() override {
@@ -400,7 +403,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     std::vector<RenderMaterial> materials;
     RenderLighting lighting;
     GLuint fbo = 0, depth = 0;
-    std::vector<GLuint> color;                  ///< layered RGBA32F attachments
+    std::vector<GLuint> color;                 ///< layered RGBA32F attachments
     std::vector<std::vector<float>> readback;  ///< one per attachment, all layers
   };
 
@@ -415,6 +418,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     glUniform1f(u_pattern_size_, m.pattern_size_m);
     glUniform1ui(u_pattern_seed_, m.pattern_seed);
     glUniform1f(u_ir_, m.ir_radiance);
+    glUniform1f(u_ir_dark_, m.pattern == kPatternNone ? m.ir_radiance : m.ir_radiance_dark);
   }
 
   static void unpack_shading(const Camera& camera, int layer, std::size_t n,
@@ -437,7 +441,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
   GLint u_model_view_ = -1, u_projection_ = -1, u_ids_ = -1, u_shading_ = -1;
   GLint u_sun_optical_ = -1, u_sun_irradiance_ = -1, u_ambient_ = -1, u_albedo_ = -1;
   GLint u_specular_ = -1, u_shininess_ = -1, u_pattern_ = -1, u_pattern_size_ = -1;
-  GLint u_pattern_seed_ = -1, u_ir_ = -1;
+  GLint u_pattern_seed_ = -1, u_ir_ = -1, u_ir_dark_ = -1;
   std::vector<Mesh> meshes_;
   std::vector<Camera> cameras_;
 };

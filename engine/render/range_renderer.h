@@ -56,8 +56,8 @@ struct IdealRangeImage {
   std::vector<float> cos_incidence;           ///< |cos| of the angle between ray and surface normal
   std::vector<std::uint16_t> material_index;  ///< renderer material index of the surface hit
   std::vector<std::uint32_t> object_id;       ///< object id of the surface hit; 0 = no hit
-  std::vector<float> color_rgb;       ///< kRenderColor: linear RGB radiance, 3 per pixel, W m^-2 sr^-1
-  std::vector<float> ir_radiance;     ///< kRenderIrRadiance: in-band radiance, W m^-2 sr^-1
+  std::vector<float> color_rgb;    ///< kRenderColor: linear RGB radiance, 3 per pixel, W m^-2 sr^-1
+  std::vector<float> ir_radiance;  ///< kRenderIrRadiance: in-band radiance, W m^-2 sr^-1
   std::vector<float> normal_optical;  ///< kRenderNormal: unit normal (x, y, z), 3 per pixel
   std::vector<float> depth_z_m;       ///< kRenderDepth: z along the optical axis, m; 0 = no hit
 
@@ -69,12 +69,14 @@ struct IdealRangeImage {
 /// How a surface looks to the shading channels; one per renderer material index.
 struct RenderMaterial {
   Eigen::Vector3f albedo_rgb{0.7f, 0.7f, 0.7f};  ///< linear diffuse albedo, 0..1 each
-  float specular = 0.0f;            ///< Blinn-Phong specular reflectance k_s, 0..1
-  float shininess = 32.0f;          ///< Blinn-Phong exponent m (normalised by (m + 8) / 8 pi)
-  std::uint32_t pattern = 0;        ///< 0 none, 1 checker, 2 random shapes (RenderPattern)
-  float pattern_size_m = 0.05f;     ///< checker square / random-shape feature size, metres
-  std::uint32_t pattern_seed = 0;   ///< seed of the random shapes
-  float ir_radiance = 0.0f;         ///< in-band radiance for kRenderIrRadiance, W m^-2 sr^-1
+  float specular = 0.0f;                         ///< Blinn-Phong specular reflectance k_s, 0..1
+  float shininess = 32.0f;         ///< Blinn-Phong exponent m (normalised by (m + 8) / 8 pi)
+  std::uint32_t pattern = 0;       ///< 0 none, 1 checker, 2 random shapes (RenderPattern)
+  float pattern_size_m = 0.05f;    ///< checker square / random-shape feature size, metres
+  std::uint32_t pattern_seed = 0;  ///< seed of the random shapes
+  float ir_radiance = 0.0f;        ///< in-band radiance for kRenderIrRadiance, W m^-2 sr^-1
+  float ir_radiance_dark = 0.0f;   ///< with a pattern: the radiance where the pattern is darkest
+                                  ///< (paints of other emissivity): mix(dark, ir_radiance, pattern)
 };
 
 /// RenderMaterial::pattern values: textures computed in the body's own frame (triplanar), so any

@@ -73,3 +73,25 @@ TEST(PngEncoder, SizesThatDoNotMatchThePixelsAreRefused) {
 
 }  // namespace
 }  // namespace vtr
+
+namespace vtr {
+namespace {
+
+TEST(PngEncoder, SixteenBitGreyDecodesToTheSameSamples) {
+  std::vector<std::uint16_t> pixels(7 * 5);
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<std::uint16_t>(i * 1871);
+  const std::string bytes = png16_gray_bytes(pixels, 7, 5);
+  int w = 0, h = 0, c = 0;
+  stbi_us* decoded = stbi_load_16_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                              static_cast<int>(bytes.size()), &w, &h, &c, 1);
+  ASSERT_NE(decoded, nullptr);
+  EXPECT_EQ(w, 7);
+  EXPECT_EQ(h, 5);
+  EXPECT_EQ(c, 1);
+  EXPECT_EQ(std::vector<std::uint16_t>(decoded, decoded + pixels.size()), pixels);
+  stbi_image_free(decoded);
+  EXPECT_THROW(png16_gray_bytes(pixels, 7, 4), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vtr

@@ -1,0 +1,144 @@
+#include "perception/cloud_registration.h"
+
+#include <open3d/geometry/KDTreeSearchParam.h>
+#include <open3d/geometry/PointCloud.h>
+#include <open3d/pipelines/registration/Registration.h>
+#include <open3d/pipelines/registration/TransformationEstimation.h>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+// Determinism of Open3D's ICP. Open3D 0.16 finds the correspondences of each ICP iteration in an
+// `omp parallel` region whose threads append their partial correspondence lists and squared-
+// error sums in an `omp critical` section, so the pair order, and the floating-point sums built
+// from it, change with thread timing. Those regions (and the point-to-plane normal-equation
+// reductions) carry no num_threads clause: they use the calling thread's OpenMP nthreads ICV, so
+// omp_set_num_threads(1) on this thread makes them sequential. Open3D offers no switch of its own
+// (utility::EstimateMaxThreads() only honours OMP_NUM_THREADS, a process-wide environment
+// variable). The runtime called must be the one libOpen3D.so uses, GNU libgomp (libgomp.so.1):
+// the two standard entry points are declared here rather than taken from <omp.h> with -fopenmp,
+// because clang (the asan preset) would then link its own libomp, a second runtime whose settings
+// Open3D never reads; perception/CMakeLists.txt links libgomp.so.1 explicitly for both compilers.
+extern "C" {
+void omp_set_num_threads(int num_threads);
+int omp_get_max_threads(void);
+}
+
+namespace vtr {
+namespace {
+
+// Runs Open3D's OpenMP regions started from this thread on one thread while alive; restores the
+// calling thread's previous setting afterwards (also when Open3D throws).
+class SingleThreadOpenMp {
+ public:
+  SingleThreadOpenMp() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~SingleThreadOpenMp() { omp_set_num_threads(previous_); }
+  SingleThreadOpenMp(const SingleThreadOpenMp&) = delete;
+  SingleThreadOpenMp& operator=(const SingleThreadOpenMp&) = delete;
+
+ private:
+  int previous_;
+};
+
+// Uniform double in [0, 1) from the top 53 bits of one 64-bit draw (no std:: distribution, whose
+// algorithm the standard leaves to the library).
+double unit_double(std::mt19937_64& gen) {
+  return static_cast<double>(gen() >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& reference_R,
+                                       const std::vector<Eigen::Vector3d>& sensed_S,
+                                       const Eigen::Isometry3d& X_SR_initial,
+                                       const IcpParams& params) {
+  if (!(params.max_correspondence_m > 0.0)) {
+    throw std::invalid_argument("register_reference_to_sensed: max_correspondence_m must be > 0");
+  }
+  if (params.max_iterations < 0) {
+    throw std::invalid_argument("register_reference_to_sensed: max_iterations must be >= 0");
+  }
+  if (params.point_to_plane && params.normal_neighbours < 3) {
+    throw std::invalid_argument("register_reference_to_sensed: normal_neighbours must be >= 3");
+  }
+  IcpResult result;
+  result.X_SR = X_SR_initial;
+  if (reference_R.empty() || sensed_S.empty()) return result;
+
+  namespace reg = open3d::pipelines::registration;
+  open3d::geometry::PointCloud source;  // the reference model, moved onto the sensed cloud
+  open3d::geometry::PointCloud target;  // the sensed cloud
+  source.points_ = reference_R;
+  target.points_ = sensed_S;
+  const reg::ICPConvergenceCriteria criteria(params.relative_fitness, params.relative_rmse,
+                                             params.max_iterations);
+  reg::RegistrationResult icp;
+  {
+    const SingleThreadOpenMp one_thread;
+    if (params.point_to_plane) {
+      target.EstimateNormals(open3d::geometry::KDTreeSearchParamKNN(params.normal_neighbours));
+      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_SR_initial.matrix(),
+                                 reg::TransformationEstimationPointToPlane(), criteria);
+    } else {
+      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_SR_initial.matrix(),
+                                 reg::TransformationEstimationPointToPoint(false), criteria);
+    }
+  }
+  result.X_SR = Eigen::Isometry3d(icp.transformation_);
+  result.rms_m = icp.inlier_rmse_;
+  result.fitness = icp.fitness_;
+  result.correspondences = icp.correspondence_set_.size();
+  return result;
+}
+
+std::vector<Eigen::Vector3d> sample_mesh_surface(const std::vector<Eigen::Vector3d>& vertices,
+                                                 const std::vector<std::array<int, 3>>& triangles,
+                                                 std::size_t count, std::uint64_t seed) {
+  std::vector<double> cumulative_area;
+  cumulative_area.reserve(triangles.size());
+  double total = 0.0;
+  std::size_t last_positive = triangles.size();
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (const int v : triangles[t]) {
+      if (v < 0 || static_cast<std::size_t>(v) >= vertices.size()) {
+        throw std::invalid_argument("sample_mesh_surface: triangle " + std::to_string(t) +
+                                    " indexes vertex " + std::to_string(v) + " of " +
+                                    std::to_string(vertices.size()));
+      }
+    }
+    const Eigen::Vector3d& a = vertices[static_cast<std::size_t>(triangles[t][0])];
+    const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(triangles[t][1])];
+    const Eigen::Vector3d& c = vertices[static_cast<std::size_t>(triangles[t][2])];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    if (area > 0.0) last_positive = t;
+    total += area;
+    cumulative_area.push_back(total);
+  }
+  std::vector<Eigen::Vector3d> points;
+  if (count == 0) return points;
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    throw std::invalid_argument("sample_mesh_surface: the mesh has no (finite) surface area");
+  }
+  std::mt19937_64 gen(seed);
+  points.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    // First triangle whose cumulative area exceeds u * total: probability area / total.
+    const double target = unit_double(gen) * total;
+    auto t = static_cast<std::size_t>(
+        std::upper_bound(cumulative_area.begin(), cumulative_area.end(), target) -
+        cumulative_area.begin());
+    if (t >= triangles.size()) t = last_positive;  // rounding at the very top of the range
+    const Eigen::Vector3d& a = vertices[static_cast<std::size_t>(triangles[t][0])];
+    const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(triangles[t][1])];
+    const Eigen::Vector3d& c = vertices[static_cast<std::size_t>(triangles[t][2])];
+    // Uniform in the triangle: p = (1 - s) a + s (1 - r2) b + s r2 c with s = sqrt(r1).
+    const double s = std::sqrt(unit_double(gen));
+    const double r2 = unit_double(gen);
+    points.push_back((1.0 - s) * a + s * (1.0 - r2) * b + s * r2 * c);
+  }
+  return points;
+}
+
+}  // namespace vtr

@@ -1,0 +1,57 @@
+// Registration of a reference model to a sensed point cloud (seed 003 Sec. 2.7 and Sec. 3: ICP
+// "matching the reference point cloud to the sensed point cloud"; the pose of the reference model
+// is the pose estimate), with Open3D's ICP, and deterministic area-weighted sampling of a mesh
+// surface to build the reference cloud.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace vtr {
+
+/// ICP settings (Open3D RegistrationICP / ICPConvergenceCriteria).
+struct IcpParams {
+  double max_correspondence_m = 0.5;  ///< pairs farther apart than this are ignored, metres
+  int max_iterations = 60;            ///< ICP iterations at most
+  double relative_fitness = 1e-7;     ///< stop when the fitness changes by less than this
+  double relative_rmse = 1e-7;        ///< ... and the inlier RMS changes by less than this, metres
+  bool point_to_plane = false;        ///< false: point-to-point (the seed's); true: point-to-plane
+  int normal_neighbours = 20;         ///< point_to_plane: neighbours per sensed-point normal (KNN)
+};
+
+/// Outcome of one registration.
+struct IcpResult {
+  /// Pose of the reference frame R in the sensed frame S: p_S = X_SR * p_R maps reference points
+  /// onto the sensed cloud (the pose estimate of the object in the sensor frame).
+  Eigen::Isometry3d X_SR = Eigen::Isometry3d::Identity();
+  double rms_m = 0.0;               ///< RMS distance of the final correspondences, metres
+  double fitness = 0.0;             ///< correspondences / reference points (0..1)
+  std::size_t correspondences = 0;  ///< reference points with a sensed point within range
+};
+
+/// Seed 003 Sec. 2.7: ICP of the reference cloud (frame R) onto the sensed cloud (frame S),
+/// starting from X_SR_initial (the seed starts from the tanker's orientation to avoid local
+/// minima). Deterministic: the same inputs give bit-identical results (Open3D's OpenMP regions
+/// run with one thread on the calling thread for the duration of the call). An empty reference
+/// or sensed cloud returns X_SR_initial with no correspondences. Throws std::invalid_argument
+/// when max_correspondence_m <= 0 or max_iterations < 0.
+IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& reference_R,
+                                       const std::vector<Eigen::Vector3d>& sensed_S,
+                                       const Eigen::Isometry3d& X_SR_initial,
+                                       const IcpParams& params);
+
+/// `count` points drawn uniformly over the surface of a triangle mesh (metres, the vertices'
+/// frame): a triangle is chosen with probability proportional to its area, then a point
+/// uniformly inside it. Deterministic for a seed (std::mt19937_64 and bit-level conversion to
+/// doubles, so the result does not depend on the standard library's distributions). Triangles
+/// index `vertices`; zero-area triangles are never chosen. Throws std::invalid_argument on an
+/// out-of-range index, or when count > 0 and the mesh has no area.
+std::vector<Eigen::Vector3d> sample_mesh_surface(const std::vector<Eigen::Vector3d>& vertices,
+                                                 const std::vector<std::array<int, 3>>& triangles,
+                                                 std::size_t count, std::uint64_t seed);
+
+}  // namespace vtr

@@ -1,0 +1,23 @@
+// The physics-rate rule of sensor frame rates.
+#include "sensors/frame_rate.h"
+
+#include <gtest/gtest.h>
+
+namespace vtr {
+namespace {
+
+TEST(FrameRate, WholeNumbersOfStepsDivide) {
+  EXPECT_TRUE(divides_physics_rate(30.0, 1.0 / 300.0));  // 10 steps
+  EXPECT_TRUE(divides_physics_rate(25.0, 0.002));        // 20 steps
+  EXPECT_TRUE(divides_physics_rate(500.0, 0.002));       // every step
+}
+
+TEST(FrameRate, FractionsFasterRatesAndNonPositiveRatesDoNot) {
+  EXPECT_FALSE(divides_physics_rate(30.0, 0.002));    // 16.67 steps
+  EXPECT_FALSE(divides_physics_rate(1000.0, 0.002));  // half a step
+  EXPECT_FALSE(divides_physics_rate(0.0, 0.002));
+  EXPECT_FALSE(divides_physics_rate(-25.0, 0.002));
+}
+
+}  // namespace
+}  // namespace vtr
