@@ -1,3 +1,6 @@
-add_executable(vtr vtr_main.cc cli_commands.cc progress_bar.cc scenario_source.cc sweep_commands.cc report_command.cc dataset_command.cc describe_command.cc)
+add_executable(vtr vtr_main.cc cli_commands.cc progress_bar.cc scenario_source.cc sweep_commands.cc report_command.cc dataset_command.cc describe_command.cc calibration_images_command.cc)
 target_link_libraries(vtr PRIVATE vtr_engine vtr_models vtr_sensors vtr_pipelines vtr_sweep vtr_report vtr_dataset CLI11::CLI11)
 target_include_directories(vtr PRIVATE ${PROJECT_SOURCE_DIR})
+# calibration-images: cv::projectPoints and the FileStorage of board.yaml.
+find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+target_link_libraries(vtr PRIVATE opencv_core opencv_calib3d)

@@ -107,30 +107,43 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   base_overrides.seed = c.seed;
   const Scenario base = load_named_scenario(c.scenario, base_overrides, extensions);
   std::string sensor = c.sensor;
-  // A dataset needs flash-LiDAR frames and their truth.
+  // A dataset needs flash-LiDAR or camera frames and their truth.
   const auto publishes = [](const SensorSpec& s, const char* kind) {
     return std::find(s.outputs.begin(), s.outputs.end(), kind) != s.outputs.end();
   };
+  const auto capturable = [&publishes](const SensorSpec& s) {
+    return (publishes(s, OutputKind<FlashLidarFrame>::name) &&
+            publishes(s, OutputKind<FlashLidarTruth>::name)) ||
+           (publishes(s, OutputKind<StereoCameraFrame>::name) &&
+            publishes(s, OutputKind<CameraTruth>::name));
+  };
   const SensorSpec* sensor_spec = nullptr;
   for (const SensorSpec& s : base.sensors)
-    if (publishes(s, OutputKind<FlashLidarFrame>::name) &&
-        publishes(s, OutputKind<FlashLidarTruth>::name) && (sensor.empty() || s.name == sensor)) {
+    if (capturable(s) && (sensor.empty() || s.name == sensor)) {
       sensor_spec = &s;
       break;
     }
   if (sensor_spec == nullptr)
-    throw_option_error("--sensor",
-                       sensor.empty()
-                           ? "the scenario has no flash_lidar sensor"
-                           : "the scenario has no flash_lidar sensor named '" + sensor + "'");
+    throw_option_error("--sensor", sensor.empty()
+                                       ? "the scenario has no flash_lidar sensor and no camera"
+                                       : "the scenario has no flash_lidar sensor named '" + sensor +
+                                             "' and no camera of that name");
   sensor = sensor_spec->name;
   const std::unique_ptr<DatasetWriter> writer = [&]() {
     try {
       return make_dataset_writer(c.format);
     } catch (const std::invalid_argument& e) {
-      throw_option_error("--format", std::string(e.what()) + "; known: native");
+      std::string known;
+      for (const std::string& f : dataset_formats()) known += (known.empty() ? "" : ", ") + f;
+      throw_option_error("--format", std::string(e.what()) + "; known: " + known);
     }
   }();
+  nlohmann::json sensor_json = {{"sensor", sensor},
+                                {"type", sensor_spec->type},
+                                {"params", yaml_to_json(sensor_spec->params.yaml())}};
+  mark_randomised_params(sensor_json["params"], "sensors." + sensor + ".", axes);
+  const std::string unsupported = writer->unsupported_sensor(sensor_json);
+  if (!unsupported.empty()) throw_option_error("--format", unsupported);
   const std::uint64_t per_episode = c.per_episode ? *c.per_episode : (axes.empty() ? 0 : 1);
   if (!axes.empty()) {
     const std::uint64_t episodes = (c.frames + per_episode - 1) / per_episode;
@@ -143,10 +156,7 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
   info.scenario = base.name;
   info.scenario_file = c.scenario.empty() ? "(default scenario)" : c.scenario;
   info.seed = base.seed;
-  info.sensor = {{"sensor", sensor},
-                 {"type", sensor_spec->type},
-                 {"params", yaml_to_json(sensor_spec->params.yaml())}};
-  mark_randomised_params(info.sensor["params"], "sensors." + sensor + ".", axes);
+  info.sensor = sensor_json;
   for (const RandomAxis& axis : axes) info.randomised_axes.push_back(axis.path);
   writer->begin(info);
 
@@ -191,7 +201,7 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
         }
       }
       std::vector<std::unique_ptr<SimPipeline>> extra;
-      extra.push_back(make_dataset_capture(capture, runtime));
+      extra.push_back(make_dataset_capture(capture, runtime, world));
       return extra;
     };
     const RunSummary summary = run_scenario(scenario, extensions, options);
@@ -211,16 +221,20 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
     }
   }
   meter.finish();
-  writer->finish();
   info.objects = objects;
 
   // Splits: by episode when there are enough of them, else by sample; contiguous blocks.
   const bool by_episode = episode >= 10;
   const std::vector<std::string> unit_split =
       contiguous_splits(by_episode ? episode : written, c.split);
+  std::vector<std::string> split_of_sample;
   std::string splits = "sample,split\n";
-  for (std::uint64_t i = 0; i < written; ++i)
-    splits += std::to_string(i) + "," + unit_split[by_episode ? episode_of_sample[i] : i] + "\n";
+  for (std::uint64_t i = 0; i < written; ++i) {
+    split_of_sample.push_back(unit_split[by_episode ? episode_of_sample[i] : i]);
+    splits += std::to_string(i) + "," + split_of_sample.back() + "\n";
+  }
+  writer->assign_splits(split_of_sample);
+  writer->finish();
   write_file_atomic(c.out_dir + "/splits.csv", splits);
   write_file_atomic(c.out_dir + "/objects.json", objects.dump(1) + "\n");
 

@@ -24,7 +24,7 @@ struct DatasetCommand {
   std::string randomize_file;                ///< YAML with `axes:` drawn per episode; empty = none
   std::optional<std::uint64_t> per_episode;  ///< samples per episode; default: 1 when randomised,
                                              ///< else until the run ends
-  std::string sensor;                        ///< flash-LiDAR name; empty = the first one
+  std::string sensor;                        ///< flash-LiDAR or camera; empty = the first one
   std::string format = "native";             ///< writer format
   std::vector<double> split = {0.8, 0.1, 0.1};  ///< train, val, test fractions
 };

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "apps/calibration_images_command.h"
 #include "apps/cli_commands.h"
 #include "apps/dataset_command.h"
 #include "apps/describe_command.h"
@@ -147,8 +148,9 @@ int main(int argc, char** argv) {
                          "Error metric against each parameter (default: center_error_px_mean)");
 
   vtr::DatasetCommand dataset;
-  CLI::App* dataset_app = app.add_subcommand(
-      "dataset", "Write labelled synthetic sensor frames (npy, PCD, labels, card, splits)");
+  CLI::App* dataset_app = app.add_subcommand("dataset",
+                                             "Write labelled synthetic sensor frames (native: npy, "
+                                             "PCD or PNG, labels; or BOP; card, splits)");
   dataset_app->add_option("scenario", dataset.scenario, "Scenario YAML file or shipped name")
       ->required();
   dataset_app->add_option("--out", dataset.out_dir, "Dataset directory (new or empty)")->required();
@@ -167,13 +169,32 @@ int main(int argc, char** argv) {
       ->add_option("--frames-per-episode", dataset.per_episode,
                    "Samples per episode (default: 1 with --randomize, else the whole run)")
       ->check(whole_number(1, vtr::kMaxDatasetFrames));
-  dataset_app->add_option("--sensor", dataset.sensor, "Flash-LiDAR sensor (default: the first)");
+  dataset_app->add_option("--sensor", dataset.sensor,
+                          "Flash-LiDAR or camera sensor (default: the first)");
   dataset_app->add_option("--format", dataset.format, "Writer format")->capture_default_str();
   dataset_app->add_option("--split", dataset.split, "Train,val,test fractions")
       ->delimiter(',')
       ->expected(3)
       ->capture_default_str()
       ->check(finite_range(0.0, 1.0));
+
+  vtr::CalibrationImagesCommand calibration;
+  CLI::App* calibration_app = app.add_subcommand(
+      "calibration-images",
+      "Render a checkerboard at seeded poses: image pairs, true corner pixels, calibration");
+  calibration_app
+      ->add_option("scenario", calibration.scenario,
+                   "Scenario YAML file or shipped name (a camera and one checkerboard entity)")
+      ->required();
+  calibration_app->add_option("--sensor", calibration.sensor, "Camera to render with")->required();
+  calibration_app->add_option("--out", calibration.out_dir, "Output directory (new or empty)")
+      ->required();
+  calibration_app->add_option("--views", calibration.views, "Board poses to render")
+      ->capture_default_str()
+      ->check(whole_number(1, vtr::kMaxCalibrationViews));
+  calibration_app->add_option("--seed", calibration.seed, "Root seed (poses and image noise)")
+      ->check(seed_text);
+  calibration_app->add_option("--set", calibration.set, "Override a value (repeatable)");
 
   // `vtr frobnicate`: name the unknown command (CLI11 says only "A subcommand is required").
   if (argc > 1 && argv[1][0] != '-') {
@@ -205,6 +226,7 @@ int main(int argc, char** argv) {
       return vtr::dataset_command(dataset, line, vtr::stop_request());
     }
     if (*report_app) return vtr::report_command(report);
+    if (*calibration_app) return vtr::calibration_images_command(calibration, vtr::stop_request());
     if (*collect_app) return vtr::collect_command(collect_dir, collect_from);
     if (*pixels_app) return vtr::pixels_on_target_command(pixels);
   } catch (const vtr::StopRequested& e) {

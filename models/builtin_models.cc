@@ -1,5 +1,7 @@
 #include "models/builtin_models.h"
 
+#include "models/c12_receiver.h"
+#include "models/checkerboard.h"
 #include "models/conference_room.h"
 #include "models/ground_robot.h"
 #include "models/hose_drogue.h"
@@ -12,6 +14,8 @@
 namespace vtr {
 
 void register_builtin_models(Extensions& extensions) {
+  extensions.models.add(c12_receiver_model_type());
+  extensions.models.add(checkerboard_model_type());
   extensions.models.add(conference_room_model_type());
   extensions.models.add(ground_robot_model_type());
   extensions.models.add(hose_drogue_model_type());

@@ -52,6 +52,9 @@ runs=(
   "ground_test_ma3 24"
   "hose_trail_sweep 6"
   "mesh_drop full"
+  "stereo_c12_contact 2"
+  "stereo_pseudo_receiver_eo 2"
+  "stereo_pseudo_receiver_ir 2"
 )
 
 # awk program that prints a CSV file without the columns whose header matches DROP (a regex).

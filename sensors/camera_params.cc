@@ -103,6 +103,10 @@ void visit_params(ParamVisitor& v, CameraParams& p) {
   v.number("near_m", p.near_m, "m", "nothing closer is drawn").above(0);
   v.number("far_m", p.far_m, "m", "nothing farther is drawn");
   v.require(p.far_m > p.near_m, "far_m", "must exceed near_m");
+  v.integer("antialias_samples", p.antialias_samples, "samples",
+            "MSAA samples of the image (1 = off; the renderer's limit applies, llvmpipe: 4); "
+            "depth and object ids are never multisampled")
+      .within(1, 16);
   v.custom(
       "stereo",
       {"{baseline_m, trigger_skew_s} or absent", "m, s",

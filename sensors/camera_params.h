@@ -60,6 +60,7 @@ struct CameraParams {
   double rate_hz = 30.0;               ///< frame rate, Hz (divides the physics rate)
   double near_m = 0.1;                 ///< nothing closer is drawn, metres
   double far_m = 5000.0;               ///< nothing farther is drawn, metres
+  int antialias_samples = 1;           ///< MSAA samples of the image (1 = off); depth, ids never
   CameraStereoParams stereo;           ///< the second camera (absent = mono)
   double exposure_s = 0.0002;          ///< exposure time, seconds (EO)
   double f_number = 8.0;               ///< aperture f-number N (EO)

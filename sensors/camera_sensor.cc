@@ -79,6 +79,7 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
   request.channels =
       kRangeSensorChannels | kRenderDepth | (visible ? kRenderColor : kRenderIrRadiance);
   request.layers = params_.stereo.enabled && skew_steps_ == 0 ? 2 : 1;
+  request.antialias_samples = params_.antialias_samples;
   for (const auto& material_name : runtime.material_names) {
     const MaterialSpec& m = scenario.materials.at(material_name);
     RenderMaterial r;

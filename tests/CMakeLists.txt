@@ -208,3 +208,24 @@ vtr_test(camera_params_test sensors/camera_params_test.cc LIBS vtr_test_support)
 vtr_test(pseudo_receiver_test models/pseudo_receiver_test.cc LIBS vtr_test_support)
 vtr_test(stereo_pose_pipeline_test pipelines/stereo_pose_pipeline_test.cc LIBS vtr_test_support
          LABELS integration)
+
+# models: C-12 receiver (issue 16)
+vtr_test(c12_receiver_test models/c12_receiver_test.cc LIBS vtr_test_support LABELS physics)
+
+# calibration images (issue 16)
+vtr_test(checkerboard_test models/checkerboard_test.cc LIBS vtr_test_support)
+vtr_test(calibration_images_test apps/calibration_images_test.cc
+         LIBS vtr_test_support opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
+         LABELS render)
+target_sources(calibration_images_test PRIVATE
+               ${PROJECT_SOURCE_DIR}/apps/calibration_images_command.cc
+               ${PROJECT_SOURCE_DIR}/apps/progress_bar.cc ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)
+add_dependencies(calibration_images_test vtr)
+
+# datasets: cameras and BOP (issue 16)
+vtr_test(bop_dataset_writer_test engine/dataset/bop_dataset_writer_test.cc
+         LIBS vtr_dataset vtr_test_support ${STB_LIBRARY})
+vtr_test(camera_dataset_sample_test pipelines/camera_dataset_sample_test.cc LIBS vtr_test_support)
+vtr_test(bop_dataset_test integration/bop_dataset_test.cc LIBS vtr_test_support ${STB_LIBRARY}
+         LABELS "integration;render")
+add_dependencies(bop_dataset_test vtr)

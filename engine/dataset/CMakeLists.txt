@@ -1,2 +1,5 @@
-vtr_library(vtr_dataset dataset_card.cc dataset_writer.cc native_dataset_writer.cc)
-target_link_libraries(vtr_dataset PUBLIC vtr_engine vtr_sweep)
+vtr_library(vtr_dataset bop_dataset_writer.cc dataset_card.cc dataset_writer.cc
+  native_dataset_writer.cc)
+# vtr_sensors for its PNG encoder (sensors/png_encoder.h) only: camera images and BOP's 16-bit
+# depth and masks. The core never links the tools (vtr_check_core_links_no_tools).
+target_link_libraries(vtr_dataset PUBLIC vtr_engine vtr_sweep PRIVATE vtr_sensors)

@@ -63,8 +63,10 @@ void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
 
 std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& writer_section) {
   std::ostringstream md;
+  const bool camera = r.info.sensor.value("type", std::string()) == "camera";
   md << "# Dataset: " << r.info.scenario << "\n\n"
-     << "Synthetic flash-LiDAR frames with ground truth, made by vtr.\n\n"
+     << (camera ? "Synthetic camera frames" : "Synthetic flash-LiDAR frames")
+     << " with ground truth, made by vtr.\n\n"
      << "| | |\n|---|---|\n"
      << "| scenario | `" << r.info.scenario << "` (" << r.info.scenario_file << ") |\n"
      << "| command | `" << r.command << "` |\n"
@@ -79,15 +81,27 @@ std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& wri
      << " |\n"
      << "| sensor | `" << r.info.sensor.value("sensor", std::string()) << "` ("
      << r.info.sensor.value("type", std::string()) << ") |\n\n";
-  md << "## Units and frames\n\n"
-     << "- SI units: metres, seconds, radians in files; intensity in 12-bit ADC counts.\n"
-     << "- World frame: right-handed, z up (REP-103). Sensor optical frame: x right, y down, "
-        "z forward.\n"
-     << "- Images are row-major, row 0 at the top, column 0 at the left looking along the "
-        "optical axis; pixel (row r, col c) covers u in [c, c+1), v in [r, r+1).\n"
-     << "- `K` is row-major [fx 0 cx; 0 fy cy; 0 0 1] in pixels; distortion is radial: "
-        "x_d = x_u (1 + k1 r^2 + k2 r^4).\n"
-     << "- Poses are {xyz_m, q_wxyz}: `X_WS` the optical frame in the world, `X_SO` an object in "
+  md << "## Units and frames\n\n";
+  if (camera) {
+    md << "- SI units: metres, seconds, radians in files, unless the format's section below "
+          "says otherwise; EO images 8-bit sRGB, IR images 16-bit counts.\n"
+       << "- World frame: right-handed, z up (REP-103). Camera optical frame (the left camera "
+          "of a pair): x right, y down, z forward (OpenCV's, as BOP's).\n"
+       << "- Images are row-major, row 0 at the top, column 0 at the left looking along the "
+          "optical axis; OpenCV's pixel convention: the centre of pixel (row r, col c) is at "
+          "u = c, v = r.\n"
+       << "- `K` is row-major [fx 0 cx; 0 fy cy; 0 0 1] in pixels in that convention "
+          "(u = fx x/z + cx); distortion is OpenCV's k1 k2 p1 p2 k3.\n";
+  } else {
+    md << "- SI units: metres, seconds, radians in files; intensity in 12-bit ADC counts.\n"
+       << "- World frame: right-handed, z up (REP-103). Sensor optical frame: x right, y down, "
+          "z forward.\n"
+       << "- Images are row-major, row 0 at the top, column 0 at the left looking along the "
+          "optical axis; pixel (row r, col c) covers u in [c, c+1), v in [r, r+1).\n"
+       << "- `K` is row-major [fx 0 cx; 0 fy cy; 0 0 1] in pixels; distortion is radial: "
+          "x_d = x_u (1 + k1 r^2 + k2 r^4).\n";
+  }
+  md << "- Poses are {xyz_m, q_wxyz}: `X_WS` the optical frame in the world, `X_SO` an object in "
         "the optical frame.\n\n";
   md << writer_section << "\n";
   md << "## Domain randomisation\n\n";

@@ -1,5 +1,6 @@
-// Dataset writers: one per file format. The native writer ships now; BOP and COCO writers for
-// camera sensors implement the same interface and register under their format name.
+// Dataset writers: one per file format, registered under their format name: `native` (any
+// sensor) and `bop` (cameras, the BOP 6D-pose layout); a COCO writer would implement the same
+// interface.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -30,10 +31,21 @@ class DatasetWriter {
   virtual ~DatasetWriter() = default;
   /// Format name ("native").
   virtual std::string format() const = 0;
+  /// Why this format cannot store the frames of `sensor` (DatasetInfo::sensor: {sensor, type,
+  /// params}), or "" when it can. Asked before anything is written.
+  virtual std::string unsupported_sensor(const nlohmann::json& sensor) const {
+    (void)sensor;
+    return {};
+  }
   /// Called once before the first sample.
   virtual void begin(const DatasetInfo& info) = 0;
   /// Stores one sample; files appear complete or not at all.
   virtual void write(const DatasetSample& sample) = 0;
+  /// The split ("train", "val", "test") of every written sample, by sample index; called once
+  /// before finish() by writers' users that split the dataset (splits.csv). Default: ignored.
+  virtual void assign_splits(const std::vector<std::string>& split_of_sample) {
+    (void)split_of_sample;
+  }
   /// Completes index files. Called once, also after an interruption.
   virtual void finish() = 0;
   /// Markdown lines for the dataset card describing this format's files and units.

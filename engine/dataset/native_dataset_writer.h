@@ -9,8 +9,9 @@
 
 namespace vtr {
 
-/// Writes samples/NNNNNN_<channel>.npy, samples/NNNNNN.pcd, samples/NNNNNN_labels.json and
-/// samples.csv under the dataset directory.
+/// Writes samples/NNNNNN_<image>.png (cameras), samples/NNNNNN_<channel>.npy,
+/// samples/NNNNNN.pcd (LiDAR), samples/NNNNNN_labels.json and samples.csv under the dataset
+/// directory.
 class NativeDatasetWriter final : public DatasetWriter {
  public:
   std::string format() const override { return "native"; }
@@ -23,8 +24,14 @@ class NativeDatasetWriter final : public DatasetWriter {
   static nlohmann::json labels_json(const DatasetSample& sample);
 
  private:
+  static std::string camera_card_section();
+
   std::string dir_;
+  bool camera_ = false;
+  bool header_written_ = false;
+  bool with_pcd_ = true;
   std::vector<std::string> randomised_axes_;
+  std::vector<std::string> image_names_;
   std::vector<std::string> channel_names_;
   std::unique_ptr<StreamedFile> index_;
 };

@@ -191,6 +191,11 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
       glDeleteFramebuffers(1, &c.fbo);
       glDeleteTextures(static_cast<GLsizei>(c.color.size()), c.color.data());
       glDeleteTextures(1, &c.depth);
+      glDeleteFramebuffers(1, &c.msaa_fbo);
+      glDeleteFramebuffers(1, &c.resolve_fbo);
+      glDeleteFramebuffers(1, &c.resolve_read_fbo);
+      glDeleteTextures(1, &c.msaa_color);
+      glDeleteTextures(1, &c.msaa_depth);
     }
     glDeleteProgram(program_);
   }
@@ -269,6 +274,31 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("range framebuffer incomplete");
     }
+    if (c.shading && request.antialias_samples > 1) {
+      GLint max_samples = 1;
+      glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+      const GLsizei samples = std::min<GLsizei>(request.antialias_samples, max_samples);
+      glGenFramebuffers(1, &c.msaa_fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, c.msaa_fbo);
+      glGenTextures(1, &c.msaa_color);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE_ARRAY, c.msaa_color);
+      glTexStorage3DMultisample(GL_TEXTURE_2D_MULTISAMPLE_ARRAY, samples, GL_RGBA32F, camera.width,
+                                camera.height, c.layers, GL_TRUE);
+      glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, c.msaa_color, 0);
+      glGenTextures(1, &c.msaa_depth);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE_ARRAY, c.msaa_depth);
+      glTexStorage3DMultisample(GL_TEXTURE_2D_MULTISAMPLE_ARRAY, samples, GL_DEPTH_COMPONENT32F,
+                                camera.width, camera.height, c.layers, GL_TRUE);
+      glFramebufferTexture(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, c.msaa_depth, 0);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE_ARRAY, 0);
+      const GLenum msaa_buffers[3] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_NONE};
+      glDrawBuffers(3, msaa_buffers);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("multisampled colour framebuffer incomplete");
+      }
+      glGenFramebuffers(1, &c.resolve_fbo);
+      glGenFramebuffers(1, &c.resolve_read_fbo);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     c.readback.resize(c.color.size());
     for (auto& buffer : c.readback) {
@@ -322,41 +352,31 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     }
     stats_ = {};
     stats_.layers = static_cast<std::size_t>(layers);
-    for (const PlacedObject& object : objects_) {
-      const Mesh& mesh = meshes_[object.mesh];
-      // Compose in double so that large world coordinates keep their precision.
-      std::array<Eigen::Isometry3d, kMaxLayers> X_CO;
-      bool visible = false, outside = true;
-      for (int i = 0; i < layers; ++i) {
-        X_CO[i] = X_CW[i] * object.X_WO;
-        const Eigen::Vector3d centre = X_CO[i] * mesh.bounds.centre;
-        visible = visible || sphere_in_frustum(model, centre, mesh.bounds.radius_m);
-        // Within near_m of its bounding sphere the camera may be inside the solid, or the near
-        // plane may cut it open: draw both sides.
-        outside = outside && centre.norm() > mesh.bounds.radius_m + model.near_m;
+    draw_objects(camera, X_CW, layers, true);
+    if (camera.msaa_fbo != 0) {
+      // The colour again into the multisampled layers, resolved onto attachment 1; range, ids,
+      // normals and depth keep their single-sample values.
+      while (glGetError() != GL_NO_ERROR) {
       }
-      if (!visible) {
-        ++stats_.objects_culled;
-        continue;
+      glBindFramebuffer(GL_FRAMEBUFFER, camera.msaa_fbo);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      draw_objects(camera, X_CW, layers, false);
+      // Resolve layer by layer through two single-layer framebuffers (a framebuffer cannot mix
+      // layered and single-layer attachments).
+      for (int layer = 0; layer < layers; ++layer) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, camera.resolve_read_fbo);
+        glFramebufferTextureLayer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, camera.msaa_color, 0,
+                                  layer);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, camera.resolve_fbo);
+        glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, camera.color[1], 0,
+                                  layer);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        glBlitFramebuffer(0, 0, model.width, model.height, 0, 0, model.width, model.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
       }
-      ++stats_.objects_drawn;
-      if (mesh.cull_face != GL_NONE && outside) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(mesh.cull_face);
-      } else {
-        glDisable(GL_CULL_FACE);
-      }
-      std::array<float, 16 * kMaxLayers> model_view{};
-      for (int i = 0; i < layers; ++i) {
-        const Matrix4f m = X_CO[i].matrix().cast<float>();
-        std::copy(m.data(), m.data() + 16, model_view.begin() + 16 * i);
-      }
-      glUniformMatrix4fv(u_model_view_, layers, GL_FALSE, model_view.data());
-      glUniform2f(u_ids_, static_cast<float>(object.object_id),
-                  static_cast<float>(object.material_index));
-      if (camera.shading) set_material_uniforms(camera, object.material_index);
-      glBindVertexArray(mesh.vao);
-      glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, layers);
+      if (glGetError() != GL_NO_ERROR) throw std::runtime_error("the MSAA resolve failed");
+      glBindFramebuffer(GL_FRAMEBUFFER, camera.fbo);
     }
     glBindVertexArray(0);
     glFinish();  // the readback waits for the rasteriser anyway: this only splits the timing
@@ -403,9 +423,54 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     std::vector<RenderMaterial> materials;
     RenderLighting lighting;
     GLuint fbo = 0, depth = 0;
-    std::vector<GLuint> color;                 ///< layered RGBA32F attachments
-    std::vector<std::vector<float>> readback;  ///< one per attachment, all layers
+    std::vector<GLuint> color;                            ///< layered RGBA32F attachments
+    GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;  ///< antialiasing: the colour pass
+    GLuint resolve_fbo = 0, resolve_read_fbo = 0;         ///< antialiasing: the resolve
+    std::vector<std::vector<float>> readback;             ///< one per attachment, all layers
   };
+
+  // One draw per visible object, both layers at once (instances); `count` updates the stats.
+  void draw_objects(const Camera& camera, const std::array<Eigen::Isometry3d, kMaxLayers>& X_CW,
+                    int layers, bool count) {
+    const PinholeCamera& model = camera.model;
+    for (const PlacedObject& object : objects_) {
+      const Mesh& mesh = meshes_[object.mesh];
+      // Compose in double so that large world coordinates keep their precision.
+      std::array<Eigen::Isometry3d, kMaxLayers> X_CO;
+      bool visible = false, outside = true;
+      for (int i = 0; i < layers; ++i) {
+        X_CO[i] = X_CW[i] * object.X_WO;
+        const Eigen::Vector3d centre = X_CO[i] * mesh.bounds.centre;
+        visible = visible || sphere_in_frustum(model, centre, mesh.bounds.radius_m);
+        // Within near_m of its bounding sphere the camera may be inside the solid, or the near
+        // plane may cut it open: draw both sides.
+        outside = outside && centre.norm() > mesh.bounds.radius_m + model.near_m;
+      }
+      if (!visible) {
+        if (count) ++stats_.objects_culled;
+        continue;
+      }
+      if (count) ++stats_.objects_drawn;
+      if (mesh.cull_face != GL_NONE && outside) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(mesh.cull_face);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+      std::array<float, 16 * kMaxLayers> model_view{};
+      for (int i = 0; i < layers; ++i) {
+        const Matrix4f m = X_CO[i].matrix().cast<float>();
+        std::copy(m.data(), m.data() + 16, model_view.begin() + 16 * i);
+      }
+      glUniformMatrix4fv(u_model_view_, layers, GL_FALSE, model_view.data());
+      glUniform2f(u_ids_, static_cast<float>(object.object_id),
+                  static_cast<float>(object.material_index));
+      if (camera.shading) set_material_uniforms(camera, object.material_index);
+      glBindVertexArray(mesh.vao);
+      glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, layers);
+    }
+    glBindVertexArray(0);
+  }
 
   void set_material_uniforms(const Camera& camera, std::uint16_t material_index) const {
     static const RenderMaterial kDefault{};

@@ -103,6 +103,8 @@ struct RenderViewRequest {
   int layers = 1;                                 ///< 1 (mono) or 2 (stereo pair)
   std::vector<RenderMaterial> materials;          ///< by renderer material index
   RenderLighting lighting;                        ///< sun and sky (kRenderColor)
+  int antialias_samples = 1;  ///< > 1: the colour / IR channels are multisampled (MSAA, at most
+                              ///< the renderer's limit); range, ids, normals and depth never are
 };
 
 /// Counters of the last render call.

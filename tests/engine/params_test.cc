@@ -505,12 +505,22 @@ void collect_keys(const YAML::Node& map, const std::string& prefix,
 
 void expect_keys_described(const std::string& what, const ParamSet& params,
                            const std::vector<ParamRow>& rows) {
-  std::set<std::string> described;
-  for (const auto& row : rows) described.insert(row.key);
+  std::set<std::string> described, custom;
+  for (const auto& row : rows) {
+    described.insert(row.key);
+    if (row.type != "group") custom.insert(row.key);
+  }
+  // A key below a custom row (`stereo: {baseline_m, ...}`) is that row's own YAML form.
+  const auto under_custom_row = [&](const std::string& key) {
+    for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', dot + 1))
+      if (custom.count(key.substr(0, dot))) return true;
+    return false;
+  };
   std::vector<std::string> keys;
   collect_keys(params.yaml(), "", &keys);
   for (const auto& key : keys) {
-    EXPECT_TRUE(described.count(key)) << what << ": resolved key '" << key << "' has no row";
+    EXPECT_TRUE(described.count(key) || under_custom_row(key))
+        << what << ": resolved key '" << key << "' has no row";
   }
 }
 

@@ -43,14 +43,14 @@ ConfigNode params_node(const std::string& yaml) {
 
 // The minimal params mapping of each type: its required keys only.
 std::string minimal_params(const std::string& type) {
-  return type == "hose_drogue" ? "{tanker: tanker}" : "{}";
+  return type == "hose_drogue" || type == "c12_receiver" ? "{tanker: tanker}" : "{}";
 }
 
 TEST(BuiltinModels, RegistersExactlyTheShippedModelTypes) {
   const Extensions e = registered();
-  const std::vector<std::string> expected = {"conference_room", "ground_robot", "hose_drogue",
-                                             "ma3_drogue",      "mock_drogue",  "receiver_aircraft",
-                                             "tanker"};
+  const std::vector<std::string> expected = {
+      "c12_receiver", "checkerboard", "conference_room", "ground_robot",      "hose_drogue",
+      "ma3_drogue",   "mock_drogue",  "pseudo_receiver", "receiver_aircraft", "tanker"};
   EXPECT_EQ(e.models.names(), expected);
   // Models only: sensors and pipelines register elsewhere.
   EXPECT_TRUE(e.sensors.names().empty());

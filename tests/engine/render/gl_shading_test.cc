@@ -155,6 +155,42 @@ TEST(GlShading, PatternsAreFixedInTheBodyAndSeeded) {
   EXPECT_GT(hi, 3.0f * lo);
 }
 
+TEST(GlShading, AntialiasingBlendsColourEdgesButNeverDepthOrIds) {
+  // A plate edge crossing the image: with 4x MSAA the edge pixels of the colour take values
+  // between the plate's and the background's; depth and ids stay exactly the unsampled ones.
+  const auto render = [](int samples) {
+    PlateScene scene(5.0);
+    Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+    X_WO.translation() = Eigen::Vector3d(5.05, 2.0 + 0.013, 0);  // edge at y = 0.013 m
+    X_WO.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    scene.renderer->set_object_pose(scene.object, X_WO);
+    RenderViewRequest request = shading_request(2, {-1, 0, 0}, 0.0);
+    request.antialias_samples = samples;
+    const std::size_t view = scene.renderer->add_view(request);
+    IdealRangeImage l, r;
+    const Eigen::Isometry3d poses[2] = {camera_at({0, 0, 0}), camera_at({0, -0.1, 0})};
+    IdealRangeImage* outs[2] = {&l, &r};
+    scene.renderer->render_layers(view, poses, outs, 2);
+    return std::make_pair(l, r);
+  };
+  const auto [plain_l, plain_r] = render(1);
+  const auto [msaa_l, msaa_r] = render(4);
+  EXPECT_EQ(msaa_l.depth_z_m, plain_l.depth_z_m);
+  EXPECT_EQ(msaa_l.object_id, plain_l.object_id);
+  EXPECT_EQ(msaa_r.range_m, plain_r.range_m);
+  const float lit = plain_l.color_rgb[3 * (24 * 64 + 2)];  // on the plate (left half)
+  std::size_t partial = 0;
+  for (std::size_t i = 0; i < msaa_l.object_id.size(); ++i) {
+    const float c = msaa_l.color_rgb[3 * i];
+    if (c > 0.02f * lit && c < 0.98f * lit) ++partial;
+    // Without MSAA a pixel is either the plate or the (black) background.
+    const float p = plain_l.color_rgb[3 * i];
+    EXPECT_TRUE(p == 0.0f || std::abs(p - lit) < 1e-3f * lit);
+  }
+  EXPECT_GT(partial, 30u);  // the slanted edge crosses all 48 rows
+  EXPECT_LT(partial, 200u);
+}
+
 TEST(GlShading, RangeOnlyViewsLeaveTheShadingBuffersEmpty) {
   PlateScene scene(5.0);
   const std::size_t camera = scene.renderer->add_camera(pinhole_from_fov(16, 16, 0.5));
