@@ -81,7 +81,8 @@ struct PatternSpec {
   double feature_size_m = 0.05;      ///< random_shapes: size of one shape cell, metres
   double square_m = 0.1;             ///< checker: edge of one square (cube), metres
   std::int64_t seed = 0;             ///< random_shapes: seed of the shapes
-  double emissivity_contrast = 0.0;  ///< IR: the darkest paint's emissivity is (1 - this) eps
+  double emissivity_contrast = 0.0;  ///< IR: emissivity runs from (1 - this) eps at pattern
+                                     ///< level 0 to eps at level 1
 };
 
 /// Surface properties used by physics (friction, restitution) and sensors (the rest).

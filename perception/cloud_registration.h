@@ -28,9 +28,9 @@ struct IcpResult {
   /// Pose of the reference frame R in the sensed frame S: p_S = X_SR * p_R maps reference points
   /// onto the sensed cloud (the pose estimate of the object in the sensor frame).
   Eigen::Isometry3d X_SR = Eigen::Isometry3d::Identity();
-  double rms_m = 0.0;               ///< RMS distance of the final correspondences, metres
-  double fitness = 0.0;             ///< correspondences / reference points (0..1)
-  std::size_t correspondences = 0;  ///< reference points with a sensed point within range
+  double rms_m = 0.0;    ///< RMS distance of the final correspondences, metres
+  double fitness = 0.0;  ///< correspondences / points of the first cloud (reference_R), 0..1
+  std::size_t correspondences = 0;  ///< points of the first cloud with a partner within range
 };
 
 /// Seed 003 Sec. 2.7: ICP of the reference cloud (frame R) onto the sensed cloud (frame S),

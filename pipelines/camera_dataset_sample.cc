@@ -204,7 +204,10 @@ DatasetSample camera_dataset_sample(const StereoCameraFrame& f, const CameraTrut
     label.name = e.name;
     label.category = e.category;
     label.ids = e.ids;
-    label.X_SO = X_SW * world.state(e.body).pose();
+    // The body at the left exposure (a skewed pair is published at its right image's time).
+    const Eigen::Isometry3d X_WO = e.body < truth.body_poses_W.size() ? truth.body_poses_W[e.body]
+                                                                      : world.state(e.body).pose();
+    label.X_SO = X_SW * X_WO;
     label.centre_S_m = label.X_SO.translation();
     label.centre_px = project_opencv(cal.K1, cal.D1, label.centre_S_m);
     label.model_O = e.model_O;

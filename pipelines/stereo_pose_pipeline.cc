@@ -1,5 +1,7 @@
 #include "pipelines/stereo_pose_pipeline.h"
 
+#include <opencv2/core.hpp>
+
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -7,6 +9,7 @@
 #include "engine/atomic_file.h"
 #include "engine/input_error.h"
 #include "engine/number_format.h"
+#include "engine/random_stream.h"
 #include "engine/rotation.h"
 #include "interfaces/units.h"
 #include "perception/stereo_cloud.h"
@@ -14,12 +17,20 @@
 #include "pipelines/estimate_log.h"
 #include "pipelines/pipeline_config.h"
 #include "pipelines/pose_error.h"
+#include "sensors/camera_params.h"
 
 namespace vtr {
 
 void visit_params(ParamVisitor& v, StereoPoseParams& p) {
   v.sensor("sensor", p.sensor, {OutputKind<StereoCameraFrame>::name},
            "the stereo camera whose frames are used");
+  if (v.parsing()) {
+    for (const SensorSpec& sensor : v.scenario()->sensors) {
+      if (sensor.name != p.sensor || !sensor.params.holds<CameraParams>()) continue;
+      v.require(sensor.params.get<CameraParams>().stereo.enabled, "sensor",
+                "sensor '" + p.sensor + "' is a mono camera; stereo_pose needs a `stereo:` pair");
+    }
+  }
   v.entity("receiver", p.receiver, {}, "the receiver whose pose is estimated");
   v.entity("tanker", p.tanker, {}, "the body carrying the cameras (its attitude seeds ICP)");
   v.vector3("imu_xyz_m", p.imu_xyz_m, "m",
@@ -50,6 +61,8 @@ void visit_params(ParamVisitor& v, StereoPoseParams& p) {
     v.require(p.stereo.num_disparities % 16 == 0, "num_disparities", "must be a multiple of 16");
     v.integer("block_size", p.stereo.block_size, "px", "matched block side (odd)").within(3, 255);
     v.require(p.stereo.block_size % 2 == 1, "block_size", "must be odd");
+    v.require(p.stereo.method != "bm" || p.stereo.block_size >= 5, "block_size",
+              "cv::StereoBM needs at least 5");
     v.integer("min_disparity", p.stereo.min_disparity, "px", "smallest disparity searched")
         .within(-1024, 1024);
     v.integer("uniqueness_ratio", p.stereo.uniqueness_ratio, "%",
@@ -113,7 +126,9 @@ class StereoPosePipeline final : public SimPipeline {
     }
     receiver_ = root_body(world, params_.receiver);
     tanker_ = root_body(world, params_.tanker);
-    reference_ = reference_cloud(world, runtime.scenario.seed);
+    // The reference's sample points come from the pipeline's own stream (DESIGN.md determinism).
+    RandomStream reference_stream(runtime.scenario.seed, "pipeline/" + name_ + "/reference");
+    reference_ = reference_cloud(world, reference_stream.next_u64());
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
         << "t_s,frame,distance_m,valid,cloud_points,cropped_points,disparity_fill,icp_rms_m,"
@@ -129,7 +144,15 @@ class StereoPosePipeline final : public SimPipeline {
     frames_seen_ = camera_->frame_count();
     const StereoCameraFrame& frame = *camera_->outputs().latest<StereoCameraFrame>();
     if (!frame.stereo) throw RunFailure("stereo_pose: sensor '" + params_.sensor + "' is mono");
-    process(frame, world);
+    try {
+      process(frame, world);
+    } catch (const cv::Exception& e) {
+      throw RunFailure("stereo_pose '" + name_ + "': OpenCV failed on frame " +
+                       std::to_string(frame.sequence) + ": " + e.err);
+    } catch (const std::invalid_argument& e) {
+      throw RunFailure("stereo_pose '" + name_ + "': frame " + std::to_string(frame.sequence) +
+                       ": " + e.what());
+    }
   }
 
   nlohmann::json finish(const World&) override {
@@ -152,7 +175,7 @@ class StereoPosePipeline final : public SimPipeline {
       m[std::string("abs_") + axes[k] + "_mean"] = mean_of(axis_within_[k]);
     m["icp_rms_m_mean"] = mean_of(icp_rms_);
     m["disparity_fill_mean"] = mean_of(fill_);
-    m["cloud_points_mean"] = mean_of(cropped_points_);
+    m["cropped_points_mean"] = mean_of(cropped_points_);
     return m;
   }
 
@@ -200,7 +223,13 @@ class StereoPosePipeline final : public SimPipeline {
     // The flight side knows its own pose (the tanker's navigation and the camera lever arm).
     const Eigen::Isometry3d X_WC = pose_of(frame.p_WS_m, frame.q_WS_wxyz);
     const Eigen::Isometry3d X_CW = X_WC.inverse();
-    const Eigen::Isometry3d X_WT = world.state(tanker_).pose();
+    // Poses at the left exposure (a skewed pair is published at its right image's time).
+    const CameraTruth* truth = camera_->outputs().latest<CameraTruth>();
+    const auto pose_at_exposure = [&](std::size_t body) {
+      return truth != nullptr && body < truth->body_poses_W.size() ? truth->body_poses_W[body]
+                                                                   : world.state(body).pose();
+    };
+    const Eigen::Isometry3d X_WT = pose_at_exposure(tanker_);
     const Eigen::Vector3d box_centre_W = params_.follow_estimate && last_estimate_W_
                                              ? *last_estimate_W_
                                              : Eigen::Vector3d(X_WT * params_.expected_xyz_m);
@@ -210,7 +239,7 @@ class StereoPosePipeline final : public SimPipeline {
     box.R = X_CW.linear() * X_WT.linear();
     const std::vector<Eigen::Vector3d> sensed_C = crop_points(cloud_C, box);
 
-    const Eigen::Isometry3d X_WR_true = world.state(receiver_).pose();
+    const Eigen::Isometry3d X_WR_true = pose_at_exposure(receiver_);
     const Eigen::Vector3d p_imu_true = X_WR_true * params_.imu_xyz_m;
     const double distance = (p_imu_true - X_WC.translation()).norm();
     std::ostream& out = estimates_->stream();

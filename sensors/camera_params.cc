@@ -4,6 +4,8 @@
 
 #include "engine/scenario.h"
 #include "engine/scenario_writer.h"
+#include "interfaces/units.h"
+#include "sensors/camera_distortion.h"
 #include "sensors/frame_rate.h"
 
 namespace vtr {
@@ -104,9 +106,9 @@ void visit_params(ParamVisitor& v, CameraParams& p) {
   v.number("far_m", p.far_m, "m", "nothing farther is drawn");
   v.require(p.far_m > p.near_m, "far_m", "must exceed near_m");
   v.integer("antialias_samples", p.antialias_samples, "samples",
-            "MSAA samples of the image (1 = off; the renderer's limit applies, llvmpipe: 4); "
-            "depth and object ids are never multisampled")
-      .within(1, 16);
+            "MSAA samples of the image (1 = off; at most llvmpipe's 4); depth and object ids are "
+            "never multisampled")
+      .within(1, 4);
   v.custom(
       "stereo",
       {"{baseline_m, trigger_skew_s} or absent", "m, s",
@@ -146,6 +148,23 @@ void visit_params(ParamVisitor& v, CameraParams& p) {
     v.number("p2", p.distortion[3], "", "tangential").within(-0.1, 0.1);
     v.number("k3", p.distortion[4], "", "radial r^6").within(-1, 1);
   });
+  if (v.parsing()) {
+    // What the renderer allocates for the view: the covering render (distortion grows it), three
+    // RGBA32F attachments and a depth buffer per layer, and the multisampled colour and depth.
+    const PinholeCamera out = pinhole_from_fov(p.width, p.height, p.fov_horizontal_deg * kPi / 180);
+    const PinholeCamera render = covering_render_camera(out, p.distortion);
+    v.require(render.width <= 8192 && render.height <= 8192, "distortion",
+              "this distortion needs a " + std::to_string(render.width) + " x " +
+                  std::to_string(render.height) +
+                  " render to cover the image; at most 8192 x 8192");
+    const double layers = p.stereo.enabled ? 2.0 : 1.0;
+    const double bytes =
+        static_cast<double>(render.width) * render.height * layers *
+        (4.0 * 16.0 + 4.0 + (p.antialias_samples > 1 ? p.antialias_samples * 20.0 : 0.0));
+    v.require(bytes <= 4.0 * 1024 * 1024 * 1024, "resolution",
+              "this camera's render buffers would take " + std::to_string(bytes / 1073741824.0) +
+                  " GiB (resolution x stereo x antialias_samples); at most 4 GiB");
+  }
   v.group("noise", "photon transfer (EO) and NETD (IR); every term can be switched off",
           [&] { visit_noise(v, p.noise); });
   v.group("optics", "the EO camera equation's optics and detector",

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/air_mass.h"
 #include "engine/array_io.h"
 #include "engine/atmosphere.h"
 #include "engine/input_error.h"
@@ -93,7 +94,8 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
     // What leaves the surface in the band: its emission and the sky it reflects (grey, diffuse).
     r.ir_radiance = static_cast<float>(ir_scene_radiance(
         m.temperature_k, m.emissivity, env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
-    // A pattern's paints differ in emissivity too: the darkest has (1 - contrast) eps.
+    // A pattern's paints differ in emissivity too: linearly from (1 - contrast) eps at pattern
+    // level 0 to eps at level 1 (random shapes span 0.08..1, the checker 0.15 and 1).
     r.ir_radiance_dark = static_cast<float>(
         ir_scene_radiance(m.temperature_k, m.emissivity * (1.0 - m.pattern.emissivity_contrast),
                           env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
@@ -105,6 +107,15 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
                                       std::sin(el)};
   request.lighting.sun_irradiance_wpm2 = env.lighting.sun_irradiance_wpm2;
   request.lighting.ambient_fraction = env.lighting.ambient_fraction;
+  // What the camera sees where nothing is hit: a uniform sky (EO: radiance L gives a horizontal
+  // surface the irradiance pi L) or the sky's LWIR emission.
+  if (visible) {
+    background_radiance_ = env.lighting.ambient_fraction * env.lighting.sun_irradiance_wpm2 / kPi;
+    request.background_rgb = Eigen::Vector3d::Constant(background_radiance_);
+  } else {
+    background_radiance_ = planck_band_radiance(env.sky_temperature_k, band_lo_m, band_hi_m);
+    request.background_ir = background_radiance_;
+  }
   const std::size_t view = runtime.add_render_view(request);
   if (request.layers == 2) {
     pair_jobs_ = {{view, Eigen::Isometry3d::Identity(), &rendered_[kLeft], 0},
@@ -114,13 +125,14 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
   right_jobs_ = {{view, Eigen::Isometry3d::Identity(), &rendered_[kRight], 0}};
 
   extinction_per_m_ = env.atmosphere.extinction_per_km / 1000.0;
-  const double altitude_m = std::clamp(world.state(body_).pose().translation().z(), 0.0, 20000.0);
-  if (visible) {
-    // A uniform sky of radiance L gives a horizontal surface the irradiance pi L.
-    background_radiance_ = env.lighting.ambient_fraction * env.lighting.sun_irradiance_wpm2 / kPi;
-  } else {
-    background_radiance_ = planck_band_radiance(env.sky_temperature_k, band_lo_m, band_hi_m);
-    air_radiance_ = planck_band_radiance(isa_air(altitude_m).temperature_k, band_lo_m, band_hi_m);
+  if (!visible) {
+    // The path's own emission at the air temperature where the camera flies (the world frame's
+    // altitude when a tanker flies it, see engine/air_mass.h).
+    const auto air = world.port<AirMass>("air");
+    const Eigen::Vector3d p_W = world.state(body_).pose().translation();
+    const double air_temperature_k = air ? air->properties(p_W).temperature_k
+                                         : isa_air(std::clamp(p_W.z(), 0.0, 20000.0)).temperature_k;
+    air_radiance_ = planck_band_radiance(air_temperature_k, band_lo_m, band_hi_m);
   }
   EoOptics optics;
   optics.exposure_s = params_.exposure_s;
@@ -173,6 +185,12 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
   }
 }
 
+void CameraSensor::snapshot_bodies(const World& world) {
+  truth_.body_poses_W.resize(world.body_count());
+  for (std::size_t i = 0; i < world.body_count(); ++i)
+    truth_.body_poses_W[i] = world.state(i).pose();
+}
+
 bool CameraSensor::due_at(std::int64_t step) const {
   const std::int64_t phase = step % stride_;
   return phase == 0 || (skew_steps_ > 0 && phase == skew_steps_);
@@ -186,6 +204,7 @@ void CameraSensor::capture(const World& world) {
     pair_jobs_[1].X_WC = optical_pose_in_world(X_WB, mount_right_);
     runtime_.render_views(world, pair_jobs_);
     left_stamp_s_ = world.time_s();
+    snapshot_bodies(world);
     expose(rendered_[kLeft], frame_.left, &truth_.radiance);
     expose(rendered_[kRight], frame_.right, nullptr);
     frame_.stamp_right_s = world.time_s();
@@ -197,6 +216,7 @@ void CameraSensor::capture(const World& world) {
     left_jobs_[0].X_WC = X_WL_;
     runtime_.render_views(world, left_jobs_);
     left_stamp_s_ = world.time_s();
+    snapshot_bodies(world);
     expose(rendered_[kLeft], frame_.left, &truth_.radiance);
     if (params_.stereo.enabled) {
       right_pending_ = true;  // the right image follows skew_steps_ later
@@ -220,22 +240,23 @@ void CameraSensor::expose(const IdealRangeImage& rendered, CameraImage& image,
   const std::size_t n_render = rendered.range_m.size();
   const std::size_t n_out = static_cast<std::size_t>(params_.width) * params_.height;
   const bool is_left = &image == &frame_.left;
-  // Ideal radiance at the camera: the surface's attenuated by the path, the sky where nothing
-  // was hit.
+  // Ideal radiance at the camera: the surface's attenuated by the path (plus, in the LWIR, the
+  // path's own emission).
   scratch_radiance_.resize(n_render * channels);
   for (std::size_t i = 0; i < n_render; ++i) {
     const float r = rendered.range_m[i];
     const bool hit = rendered.object_id[i] != 0;
     const double tau = hit ? std::exp(-extinction_per_m_ * r) : 1.0;
+    // Where nothing was hit the renderer drew the sky (and, with antialiasing, edges blended
+    // with it): take it as drawn.
     if (visible) {
       for (int k = 0; k < 3; ++k) {
-        scratch_radiance_[3 * i + k] = hit ? static_cast<float>(tau * rendered.color_rgb[3 * i + k])
-                                           : static_cast<float>(background_radiance_);
+        const float c = rendered.color_rgb[3 * i + k];
+        scratch_radiance_[3 * i + k] = hit ? static_cast<float>(tau * c) : c;
       }
     } else {
-      scratch_radiance_[i] =
-          hit ? static_cast<float>(tau * rendered.ir_radiance[i] + (1.0 - tau) * air_radiance_)
-              : static_cast<float>(background_radiance_);
+      const float c = rendered.ir_radiance[i];
+      scratch_radiance_[i] = hit ? static_cast<float>(tau * c + (1.0 - tau) * air_radiance_) : c;
     }
   }
   scratch_distorted_.resize(n_out * channels);

@@ -50,6 +50,7 @@ class CameraSensor final : public SimSensor {
   void render_and_expose(const World& world, int which);
   void expose(const IdealRangeImage& rendered, CameraImage& image, std::vector<float>* radiance);
   void publish(const World& world);
+  void snapshot_bodies(const World& world);
   void record();
   void write_meta() const;
   void write_calibration() const;

@@ -172,6 +172,8 @@ vtr_test(pixel_ray_test interfaces/pixel_ray_test.cc LIBS vtr_interfaces)
 # Mirrored header tests: interfaces, models, sensors and engine headers that had none.
 vtr_test(frames_test interfaces/frames_test.cc LIBS vtr_interfaces)
 vtr_test(lidar_truth_test interfaces/lidar_truth_test.cc LIBS vtr_interfaces)
+vtr_test(camera_frame_test interfaces/camera_frame_test.cc LIBS vtr_interfaces)
+vtr_test(camera_truth_test interfaces/camera_truth_test.cc LIBS vtr_interfaces)
 vtr_test(units_test interfaces/units_test.cc LIBS vtr_interfaces)
 vtr_test(pinhole_test interfaces/pinhole_test.cc LIBS vtr_interfaces)
 vtr_test(builtin_models_test models/builtin_models_test.cc LIBS vtr_test_support)
@@ -214,13 +216,13 @@ vtr_test(c12_receiver_test models/c12_receiver_test.cc LIBS vtr_test_support LAB
 
 # calibration images (issue 16)
 vtr_test(checkerboard_test models/checkerboard_test.cc LIBS vtr_test_support)
-vtr_test(calibration_images_test apps/calibration_images_test.cc
+vtr_test(calibration_images_command_test apps/calibration_images_command_test.cc
          LIBS vtr_test_support opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
          LABELS render)
-target_sources(calibration_images_test PRIVATE
+target_sources(calibration_images_command_test PRIVATE
                ${PROJECT_SOURCE_DIR}/apps/calibration_images_command.cc
                ${PROJECT_SOURCE_DIR}/apps/progress_bar.cc ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)
-add_dependencies(calibration_images_test vtr)
+add_dependencies(calibration_images_command_test vtr)
 
 # datasets: cameras and BOP (issue 16)
 vtr_test(bop_dataset_writer_test engine/dataset/bop_dataset_writer_test.cc

@@ -108,11 +108,13 @@ float pattern_factor(vec3 p, vec3 n) {
   vec3 a = abs(n);
   int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
   vec3 q = p / u_pattern_size;
-  if (u_pattern == 1u) {
-    ivec3 c = ivec3(floor(q));
-    return ((c.x + c.y + c.z) & 1) == 0 ? 1.0 : 0.15;
-  }
+  // Both patterns in the plane of the face's dominant axis (triplanar): a face lying on a cell
+  // boundary does not flicker between two cells.
   vec2 uv = axis == 0 ? q.yz : (axis == 1 ? q.xz : q.xy);
+  if (u_pattern == 1u) {
+    ivec2 c = ivec2(floor(uv));
+    return ((c.x + c.y) & 1) == 0 ? 1.0 : 0.15;
+  }
   return random_shapes(uv, axis, u_pattern_seed);
 }
 
@@ -250,6 +252,10 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     c.shading = (request.channels & kShadingChannels) != 0;
     c.materials = request.materials;
     c.lighting = request.lighting;
+    c.background = {static_cast<float>(request.background_rgb.x()),
+                    static_cast<float>(request.background_rgb.y()),
+                    static_cast<float>(request.background_rgb.z()),
+                    static_cast<float>(request.background_ir)};
     glGenFramebuffers(1, &c.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, c.fbo);
     // Layered attachments: layer i is view i; the range image, then (shading) colour + IR and
@@ -334,6 +340,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     glClearColor(0.f, 0.f, 0.f, 0.f);
     glClearDepth(0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (camera.shading) glClearBufferfv(GL_COLOR, 1, camera.background.data());
     glUseProgram(program_);
     glUniformMatrix4fv(u_projection_, 1, GL_FALSE, camera.projection.data());
     glUniform1i(u_shading_, camera.shading ? 1 : 0);
@@ -359,7 +366,8 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
       while (glGetError() != GL_NO_ERROR) {
       }
       glBindFramebuffer(GL_FRAMEBUFFER, camera.msaa_fbo);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glClearBufferfv(GL_COLOR, 1, camera.background.data());  // edges blend with the sky
       draw_objects(camera, X_CW, layers, false);
       // Resolve layer by layer through two single-layer framebuffers (a framebuffer cannot mix
       // layered and single-layer attachments).
@@ -422,6 +430,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     std::uint32_t channels = kRangeSensorChannels;
     std::vector<RenderMaterial> materials;
     RenderLighting lighting;
+    std::array<float, 4> background{};  ///< colour + IR where nothing is hit
     GLuint fbo = 0, depth = 0;
     std::vector<GLuint> color;                            ///< layered RGBA32F attachments
     GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;  ///< antialiasing: the colour pass

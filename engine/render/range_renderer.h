@@ -82,8 +82,9 @@ struct RenderMaterial {
 /// RenderMaterial::pattern values: textures computed in the body's own frame (triplanar), so any
 /// shape gets them and they move with the body.
 enum RenderPattern : std::uint32_t {
-  kPatternNone = 0,          ///< the plain albedo
-  kPatternChecker = 1,       ///< 3-D checker of pattern_size_m cubes: albedo or 0.15 albedo
+  kPatternNone = 0,  ///< the plain albedo
+  kPatternChecker =
+      1,  ///< checker of pattern_size_m squares across the face (triplanar): albedo or 0.15 albedo
   kPatternRandomShapes = 2,  ///< seeded discs and squares of random grey levels (seed 003)
 };
 
@@ -98,13 +99,16 @@ struct RenderLighting {
 /// channels, the materials and the light. `layers` views of the same camera (a stereo pair)
 /// render in one pass.
 struct RenderViewRequest {
-  PinholeCamera camera;                           ///< size, intrinsics, near / far
-  std::uint32_t channels = kRangeSensorChannels;  ///< RenderChannel bits
-  int layers = 1;                                 ///< 1 (mono) or 2 (stereo pair)
-  std::vector<RenderMaterial> materials;          ///< by renderer material index
-  RenderLighting lighting;                        ///< sun and sky (kRenderColor)
-  int antialias_samples = 1;  ///< > 1: the colour / IR channels are multisampled (MSAA, at most
-                              ///< the renderer's limit); range, ids, normals and depth never are
+  PinholeCamera camera;                                      ///< size, intrinsics, near / far
+  std::uint32_t channels = kRangeSensorChannels;             ///< RenderChannel bits
+  int layers = 1;                                            ///< 1 (mono) or 2 (stereo pair)
+  std::vector<RenderMaterial> materials;                     ///< by renderer material index
+  RenderLighting lighting;                                   ///< sun and sky (kRenderColor)
+  Eigen::Vector3d background_rgb = Eigen::Vector3d::Zero();  ///< kRenderColor where nothing is
+                                                             ///< hit (the sky), W m^-2 sr^-1
+  double background_ir = 0.0;  ///< kRenderIrRadiance where nothing is hit, W m^-2 sr^-1
+  int antialias_samples = 1;   ///< > 1: the colour / IR channels are multisampled (MSAA, at most
+                               ///< the renderer's limit); range, ids, normals and depth never are
 };
 
 /// Counters of the last render call.

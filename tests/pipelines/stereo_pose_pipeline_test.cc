@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/input_error.h"
 #include "engine/scenario_loader.h"
 #include "tests/test_support.h"
 
@@ -49,6 +50,30 @@ TEST(StereoPose, IrPairWithinFiveMetres) {
   ASSERT_GT(m["frames_within"].get<int>(), 5);
   EXPECT_LT(m["position_error_m_max"].get<double>(), 0.10) << m.dump(1);
   EXPECT_LT(m["angle_error_deg_max"].get<double>(), 2.0) << m.dump(1);
+}
+
+TEST(StereoPose, AMonoCameraAndATooSmallBlockAreRefusedAtLoad) {
+  const std::string file =
+      std::string(VTR_SOURCE_DIR) + "/scenarios/stereo_pseudo_receiver_eo.yaml";
+  ScenarioOverrides o;
+  o.set = {"sensors.eo.stereo=null"};
+  try {
+    load_scenario_file(file, o, test::extensions());
+    ADD_FAILURE() << "a mono camera was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pipelines.pose.sensor: sensor 'eo' is a mono camera"),
+              std::string::npos)
+        << e.what();
+  }
+  o.set = {"pipelines.pose.stereo.block_size=3"};
+  try {
+    load_scenario_file(file, o, test::extensions());
+    ADD_FAILURE() << "block_size 3 was accepted for bm";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("block_size: cv::StereoBM needs at least 5"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(StereoPose, SameSeedSameEstimates) {
