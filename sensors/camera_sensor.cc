@@ -24,12 +24,6 @@ namespace {
 constexpr int kLeft = 0;
 constexpr int kRight = 1;
 
-Eigen::Quaterniond w_positive(Eigen::Quaterniond q) {
-  q.normalize();
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  return q;
-}
-
 std::uint32_t pattern_code(const std::string& type) {
   if (type == "checker") return kPatternChecker;
   if (type == "random_shapes") return kPatternRandomShapes;
@@ -50,12 +44,7 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
       params_(spec.params.get<CameraParams>()),
       runtime_(runtime),
       noise_stream_(runtime.scenario.seed, "sensor/" + spec.name + "/noise") {
-  const auto body = world.find_body(params_.mount_entity);
-  if (!body) {
-    throw RunFailure("sensor '" + name_ + "': mount entity '" + params_.mount_entity +
-                     "' is not a body of the world (model parts are named ENTITY/PART)");
-  }
-  body_ = *body;
+  body_ = mount_body(world, name_, params_.mount_entity);
   const Scenario& scenario = runtime.scenario;
   const double dt_s = scenario.physics.dt_s;
   mount_left_.p_BM_m = params_.mount_xyz_m;

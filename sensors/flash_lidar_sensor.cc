@@ -27,12 +27,7 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
       geometry_(make_flash_lidar_geometry(params_)),
       runtime_(runtime),
       noise_stream_(runtime.scenario.seed, "sensor/" + spec.name + "/noise") {
-  const auto body = world.find_body(params_.mount_entity);
-  if (!body) {
-    throw RunFailure("sensor '" + name_ + "': mount entity '" + params_.mount_entity +
-                     "' is not a body of the world (model parts are named ENTITY/PART)");
-  }
-  body_ = *body;
+  body_ = mount_body(world, name_, params_.mount_entity);
   mount_.p_BM_m = params_.mount_xyz_m;
   mount_.R_BM = quaternion_from_rpy_deg(params_.mount_rpy_deg);
   stride_ = std::llround(1.0 / (params_.rate_hz * runtime.scenario.physics.dt_s));
@@ -71,9 +66,7 @@ void FlashLidarSensor::capture(const World& world) {
   frame_.sequence = frames_;
   truth_.sequence = frames_;
   frame_.stamp_s = world.time_s();
-  Eigen::Quaterniond q(X_WS.linear());
-  q.normalize();
-  if (q.w() < 0) q.coeffs() *= -1.0;
+  const Eigen::Quaterniond q = w_positive(Eigen::Quaterniond(X_WS.linear()));
   frame_.p_WS_m = {X_WS.translation().x(), X_WS.translation().y(), X_WS.translation().z()};
   frame_.q_WS_wxyz = {q.w(), q.x(), q.y(), q.z()};
   if (records(frames_)) record(frame_);
@@ -121,11 +114,6 @@ void FlashLidarSensor::record(const FlashLidarFrame& f) {
 void FlashLidarSensor::write_meta() const {
   const PinholeCamera& k = geometry_.sensor;
   // Both quaternions with w >= 0, as index.csv writes X_WS.
-  const auto w_positive = [](Eigen::Quaterniond r) {
-    r.normalize();
-    if (r.w() < 0) r.coeffs() = -r.coeffs();
-    return r;
-  };
   const Eigen::Quaterniond q = w_positive(mount_.R_BM);
   const Eigen::Isometry3d X_BS = optical_pose_in_world(Eigen::Isometry3d::Identity(), mount_);
   const Eigen::Vector3d p_BS = X_BS.translation();

@@ -1,5 +1,8 @@
 #include "sensors/sensor_mount.h"
 
+#include "engine/input_error.h"
+#include "engine/world.h"
+
 namespace vtr {
 
 Eigen::Matrix3d optical_to_mount_rotation() {
@@ -18,6 +21,22 @@ Eigen::Isometry3d optical_pose_in_world(const Eigen::Isometry3d& X_WB, const Sen
   Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();
   X_MO.linear() = optical_to_mount_rotation();
   return X_WB * X_BM * X_MO;
+}
+
+Eigen::Quaterniond w_positive(Eigen::Quaterniond q) {
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  return q;
+}
+
+std::size_t mount_body(const World& world, const std::string& sensor,
+                       const std::string& mount_entity) {
+  const auto body = world.find_body(mount_entity);
+  if (!body) {
+    throw RunFailure("sensor '" + sensor + "': mount entity '" + mount_entity +
+                     "' is not a body of the world (model parts are named ENTITY/PART)");
+  }
+  return *body;
 }
 
 }  // namespace vtr

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <string>
 
 namespace vtr {
 
@@ -19,5 +21,13 @@ Eigen::Matrix3d optical_to_mount_rotation();
 /// Pose of the optical frame in the world, X_WO = X_WB * X_BM * X_MO.
 /// X_WB: pose of the carrier body in the world (metres).
 Eigen::Isometry3d optical_pose_in_world(const Eigen::Isometry3d& X_WB, const SensorMount& mount);
+
+/// The same rotation with w >= 0 (normalised): the one of q and -q that files record.
+Eigen::Quaterniond w_positive(Eigen::Quaterniond q);
+
+/// Index of the body `mount_entity` ("entity" or "entity/part") in `world`. Throws RunFailure
+/// naming sensor `sensor` when there is no such body.
+std::size_t mount_body(const class World& world, const std::string& sensor,
+                       const std::string& mount_entity);
 
 }  // namespace vtr

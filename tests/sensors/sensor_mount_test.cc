@@ -35,3 +35,18 @@ TEST(SensorMount, ComposedPoseMatchesHandComputedGeometry) {
 
 }  // namespace
 }  // namespace vtr
+
+namespace vtr {
+namespace {
+
+TEST(SensorMount, WPositiveKeepsTheRotationWithANonNegativeW) {
+  const Eigen::Quaterniond q(-0.5, 0.5, -0.5, 0.5);
+  const Eigen::Quaterniond p = w_positive(q);
+  EXPECT_DOUBLE_EQ(p.w(), 0.5);
+  EXPECT_DOUBLE_EQ(p.x(), -0.5);
+  EXPECT_TRUE(p.toRotationMatrix().isApprox(q.toRotationMatrix(), 1e-15));
+  EXPECT_DOUBLE_EQ(w_positive(Eigen::Quaterniond(2, 0, 0, 0)).w(), 1.0);  // normalised
+}
+
+}  // namespace
+}  // namespace vtr
