@@ -13,6 +13,8 @@ endfunction()
 
 vtr_bench(physics_step_bench vtr_engine vtr_models vtr_sensors vtr_pipelines)
 vtr_bench(flash_lidar_bench vtr_sensors vtr_bench_scene)
+vtr_bench(camera_bench vtr_sensors vtr_pipelines vtr_models vtr_perception vtr_bench_scene
+          opencv_core)
 pkg_check_modules(BENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 vtr_bench(osmesa_floor_bench vtr_bench_scene PkgConfig::BENCH_OSMESA)
 
@@ -41,7 +43,7 @@ if(VTR_BUILD_TESTS)
   set_tests_properties(bench_smoke PROPERTIES
     ENVIRONMENT "VTR_BUILD_DIR=${PROJECT_BINARY_DIR}"
     LABELS "bench;render"
-    PASS_REGULAR_EXPRESSION "Targets \\(issues 7 and 14\\)"
+    PASS_REGULAR_EXPRESSION "Targets \\(issues 7, 14 and 16\\)"
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|is not built"
     TIMEOUT 600)
 endif()

@@ -41,9 +41,9 @@ double to_us(double value, const std::string& unit) {
   return value;
 }
 
-// "x/real_time", "x/manual_time", "x/iterations:1" -> "x".
+// "x/real_time", "x/manual_time", "x/iterations:1", "x/repeats:1" -> "x".
 std::string base_name(std::string name) {
-  for (const char* suffix : {"/real_time", "/manual_time", "/iterations:1"}) {
+  for (const char* suffix : {"/real_time", "/manual_time", "/iterations:1", "/repeats:1"}) {
     const std::string s = suffix;
     const auto at = name.find(s);
     if (at != std::string::npos) name.erase(at, s.size());
@@ -165,6 +165,16 @@ struct Target {
   bool met;
 };
 
+// A counter of `r`, or NaN when absent.
+double counter_of(const Result& r, const std::string& key) {
+  const auto it = r.counters.find(key);
+  return it == r.counters.end() ? std::nan("") : it->second;
+}
+
+std::string fixed_or_dash(double v, int digits) {
+  return std::isnan(v) ? "-" : fixed(v, digits);
+}
+
 void print_report(const Results& results, bool markdown, std::ostream& out) {
   const auto heading = [&](const std::string& title) {
     out << (markdown ? "## " : "== ") << title << "\n\n";
@@ -232,11 +242,94 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
   }
   stages.print(out);
 
+  heading("EO stereo pairs: vtr against MuJoCo (medians)");
+  out << "Both views of the eo_gt1290c pair (56 deg, 0.5 m baseline) per iteration. vtr: "
+         "CameraSensor::capture (one layered draw of both views with kRenderColor shading, "
+         "readback, photon-transfer noise and 8-bit sRGB per image; the preset's antialias_samples "
+         "1). MuJoCo: per view mjv_updateScene + mjr_render + mjr_readPixels (RGB), headlight "
+         "only, no noise; \"MuJoCo fps\" without MSAA (as vtr), \"MSAA4\" with its default "
+         "offscreen buffer (offsamples 4). Covered: share of the left image's pixels on an "
+         "object.\n\n";
+  Table pairs(
+      {"view", "scene", "triangles", "vtr us/pair", "vtr pair fps", "MuJoCo pair fps",
+       "vtr/MuJoCo fps", "MuJoCo MSAA4 fps", "vtr/MSAA4 fps", "covered v/M", "LP threads v/M/M4"},
+      markdown);
+  Table pair_stages({"view", "scene", "draw", "readback", "unpack", "noise", "other", "pair"},
+                    markdown);
+  for (const std::string& name : results.order) {
+    const auto vs = view_and_scene(name, "vtr_eo_pair");
+    if (!vs) continue;
+    const auto& [view, scene] = *vs;
+    const Result& vtr = results.by_name.at(name);
+    const Result* mujoco = find(results, "mujoco_eo_pair/" + view + "/" + scene);
+    const Result* msaa = find(results, "mujoco_eo_pair_msaa4/" + view + "/" + scene);
+    pairs.add({view, scene, fixed_or_dash(counter_of(vtr, "triangles"), 0), fixed(vtr.time_us, 0),
+               fixed(fps(vtr), 1), or_dash(mujoco, fps, 1),
+               mujoco ? fixed(mujoco->time_us / vtr.time_us, 2) : "-", or_dash(msaa, fps, 1),
+               msaa ? fixed(msaa->time_us / vtr.time_us, 2) : "-",
+               fixed_or_dash(counter_of(vtr, "covered_frac_left"), 3) + "/" +
+                   (mujoco ? fixed_or_dash(counter_of(*mujoco, "covered_frac_left"), 3) : "-"),
+               vtr.lp_threads + "/" + (mujoco ? mujoco->lp_threads : "-") + "/" +
+                   (msaa ? msaa->lp_threads : "-")});
+    std::vector<std::string> row = {view, scene};
+    for (const char* key : {"draw_us", "readback_us", "unpack_us", "noise_us", "other_us"}) {
+      row.push_back(fixed_or_dash(counter_of(vtr, key), 0));
+    }
+    row.push_back(fixed(vtr.time_us, 0));
+    pair_stages.add(row);
+    if (mujoco) {
+      const double ratio = mujoco->time_us / vtr.time_us;
+      targets.push_back(
+          {"EO pair (shaded, with noise) vs MuJoCo's two views, " + view + " " + scene,
+           fixed(ratio, 2) + "x", ">= 1.5x", ratio >= 1.5});
+    }
+  }
+  pairs.print(out);
+  heading("Where one EO pair's time goes (us per pair, both views)");
+  pair_stages.print(out);
+
+  if (const Result* run = find(results, "vtr_seed003_eo_run")) {
+    heading("Seed 003 EO pipeline, whole run (stereo_pseudo_receiver_eo, frames not recorded)");
+    const auto c = [&](const char* key) { return counter_of(*run, key); };
+    out << "Wall time of the in-process run divided by its camera frames (5 Hz; physics and truth "
+           "at 100 Hz in between). Render: the pair's layered draw, readback and unpack; "
+           "pipeline: stereo_pose's rectify, block matching (cv::StereoBM, 256 disparities, "
+           "block 15), cloud, crop and ICP (two passes); rest: the camera's noise stage, "
+           "physics, truth, start-up.\n\n";
+    Table whole({"frames", "ms/frame", "frame fps", "render", "(draw/readback/unpack)", "pipeline",
+                 "rest", "LP threads"},
+                markdown);
+    whole.add({fixed_or_dash(c("frames"), 0), fixed_or_dash(c("frame_us") / 1e3, 1),
+               fixed_or_dash(c("frame_fps"), 2), fixed_or_dash(c("render_us") / 1e3, 1) + " ms",
+               fixed_or_dash(c("draw_us") / 1e3, 1) + "/" +
+                   fixed_or_dash(c("readback_us") / 1e3, 1) + "/" +
+                   fixed_or_dash(c("unpack_us") / 1e3, 1) + " ms",
+               fixed_or_dash(c("pipeline_us") / 1e3, 1) + " ms",
+               fixed_or_dash(c("rest_us") / 1e3, 1) + " ms", run->lp_threads});
+    whole.print(out);
+    if (const Result* st = find(results, "vtr_seed003_stages")) {
+      const auto k = [&](const char* key) { return counter_of(*st, key); };
+      const double icp =
+          c("pipeline_us") - k("rectify_us") - k("block_matching_us") - k("cloud_us");
+      out << "The pipeline's stages on the run's last frame (crop + ICP: the pipeline's mean "
+             "per frame less the other three):\n\n";
+      Table split({"rectify", "block matching", "cloud", "crop + ICP", "cloud points"}, markdown);
+      split.add({fixed_or_dash(k("rectify_us") / 1e3, 1) + " ms",
+                 fixed_or_dash(k("block_matching_us") / 1e3, 1) + " ms",
+                 fixed_or_dash(k("cloud_us") / 1e3, 1) + " ms", fixed_or_dash(icp / 1e3, 1) + " ms",
+                 fixed_or_dash(k("cloud_points"), 0)});
+      split.print(out);
+    }
+  }
+
   heading("Noise stage, physics steps, whole runs, sweeps, memory (medians)");
   Table other({"benchmark", "time", "counters"}, markdown);
   for (const std::string& name : results.order) {
     if (view_and_scene(name, "vtr_lidar_frame") || view_and_scene(name, "vtr_range_pass") ||
-        view_and_scene(name, "mujoco_depth_colour") || view_and_scene(name, "floor_depth")) {
+        view_and_scene(name, "mujoco_depth_colour") || view_and_scene(name, "floor_depth") ||
+        view_and_scene(name, "vtr_eo_pair") || view_and_scene(name, "mujoco_eo_pair") ||
+        view_and_scene(name, "mujoco_eo_pair_msaa4") || name == "vtr_seed003_eo_run" ||
+        name == "vtr_seed003_stages") {
       continue;
     }
     const Result& r = results.by_name.at(name);
@@ -283,7 +376,7 @@ void print_report(const Results& results, bool markdown, std::ostream& out) {
     targets.push_back({"peak RSS, 10k vs 1k frames", fixed(a, 1) + " -> " + fixed(b, 1) + " MiB",
                        "<= 2 MiB growth", b - a <= 2.0});
   }
-  heading("Targets (issues 7 and 14)");
+  heading("Targets (issues 7, 14 and 16)");
   Table goals({"target", "measured", "goal", "status"}, markdown);
   for (const Target& t : targets) goals.add({t.what, t.measured, t.goal, t.met ? "met" : "MISSED"});
   goals.print(out);
@@ -333,6 +426,33 @@ void print_analysis(const Results& results, std::ostream& out) {
            "shader with a constant did not change the frame time, and switching colour writes off "
            "saved about 0.12 ms of the draw.\n\n";
   }
+  if (const Result* pair = find(results, "vtr_eo_pair/eo_1280x960_56deg/10k")) {
+    const auto c = [&](const char* key) { return counter_of(*pair, key); };
+    const auto pct = [&](const char* key) { return fixed(100 * c(key) / pair->time_us, 0) + " %"; };
+    const Result* peer = find(results, "mujoco_eo_pair/eo_1280x960_56deg/10k");
+    out << "One 1280x960 EO pair of the 10k scene takes " << fixed(pair->time_us / 1e3, 1)
+        << " ms: the layered draw " << fixed(c("draw_us") / 1e3, 1) << " ms (" << pct("draw_us")
+        << "), the readback of the three RGBA32F attachments of both layers "
+        << fixed(c("readback_us") / 1e3, 1) << " ms (" << pct("readback_us") << "), unpacking "
+        << fixed(c("unpack_us") / 1e3, 1) << " ms (" << pct("unpack_us") << ") and the noise stage "
+        << fixed(c("noise_us") / 1e3, 1) << " ms (" << pct("noise_us")
+        << "): per sample (2 x 1280 x 960 x 3) a shot-noise normal, a read-noise normal and the "
+           "quantisation, drawn in order from the camera's one noise stream, so it runs on one "
+           "core.";
+    if (peer) {
+      out << " MuJoCo's whole pair (" << fixed(peer->time_us / 1e3, 1)
+          << " ms: two renders and RGB8 readbacks, no noise) is "
+          << fixed(peer->time_us / pair->time_us, 2) << "x vtr's rate";
+      if (c("noise_us") > peer->time_us / 1.5) {
+        out << "; the noise stage alone takes longer than the whole 1.5x budget ("
+            << fixed(peer->time_us / 1.5 / 1e3, 1) << " ms), so the issue-16 goal cannot be met "
+            << "without changing the noise draws (e.g. independent streams per image or per block "
+               "of rows, run in parallel), which changes every recorded image";
+      }
+      out << ".";
+    }
+    out << "\n\n";
+  }
   out << "Fixed in this round (README, \"Performance\"): the noise stage is 3x faster (PCG64 "
          "bits and Boost's ziggurat normal instead of mt19937_64 and Box-Muller; rounding without "
          "libm calls); closed meshes skip their back faces; llvmpipe rasterises on the calling "
@@ -377,20 +497,23 @@ int main(int argc, char** argv) {
           << "; LP_NUM_THREADS per renderer in the last column; "
           << c.value("date", std::string(""));
   if (markdown) {
-    std::cout << "# vtr benchmarks\n\nGenerated by `bench/run --markdown`; do not edit by hand "
-                 "(the analysis below is part of the generator, bench/bench_table.cc).\n\n"
-              << "**Machine:** " << machine.str() << "\n\n"
-              << "**Commands:** `bench/run --markdown` runs `scripts/bootstrap.sh bench` (installs "
-                 "libmujoco-dev with the rest, builds `build/release`), then every program in "
-                 "`build/release/bench/` with `--benchmark_repetitions=5 "
-                 "--benchmark_report_aggregates_only=true --benchmark_out=...json`: "
-                 "`flash_lidar_bench`, `osmesa_floor_bench` and `mujoco_render_bench` once with "
-                 "`LP_NUM_THREADS=0` and once with `LP_NUM_THREADS=$(nproc)` (each renderer is "
-                 "shown at its better setting, column \"LP threads\"), `physics_step_bench` and "
-                 "`whole_run_bench` with `LP_NUM_THREADS=0`; then `bench_table --markdown` on the "
-                 "JSON files. All figures are medians of 5 repetitions, wall-clock time. Google "
-                 "Benchmark's \"library was built as DEBUG\" warning is about Debian's "
-                 "libbenchmark, not vtr (built -O2).\n\n";
+    std::cout
+        << "# vtr benchmarks\n\nGenerated by `bench/run --markdown`; do not edit by hand "
+           "(the analysis below is part of the generator, bench/bench_table.cc).\n\n"
+        << "**Machine:** " << machine.str() << "\n\n"
+        << "**Commands:** `bench/run --markdown` runs `scripts/bootstrap.sh bench` (installs "
+           "libmujoco-dev with the rest, builds `build/release`), then every program in "
+           "`build/release/bench/` with `--benchmark_repetitions=5 "
+           "--benchmark_report_aggregates_only=true --benchmark_out=...json`: "
+           "`flash_lidar_bench`, `camera_bench`, `osmesa_floor_bench` and `mujoco_render_bench` "
+           "once with "
+           "`LP_NUM_THREADS=0` and once with `LP_NUM_THREADS=$(nproc)` (each renderer is "
+           "shown at its better setting, column \"LP threads\"), `physics_step_bench` and "
+           "`whole_run_bench` with `LP_NUM_THREADS=0`; then `bench_table --markdown` on the "
+           "JSON files. All figures are medians of 5 repetitions (the 66-frame seed-003 run: one), "
+           "wall-clock time. Google "
+           "Benchmark's \"library was built as DEBUG\" warning is about Debian's "
+           "libbenchmark, not vtr (built -O2).\n\n";
   } else {
     std::cout << "Machine: " << machine.str() << "\n\n";
   }

@@ -39,10 +39,12 @@ vtr_library(vtr_engine
   did_you_mean.cc
   dryden_turbulence.cc
   entity_loader.cc
+  gltf_materials.cc
   gltf_uris.cc
   input_error.cc
   mesh_loader.cc
   mesh_primitives.cc
+  mesh_texture.cc
   motion.cc
   number_format.cc
   overrides.cc
@@ -50,6 +52,7 @@ vtr_library(vtr_engine
   random_stream.cc
   recorder.cc
   rotation.cc
+  rotor_wake.cc
   runner.cc
   scenario.cc
   scenario_loader.cc
@@ -72,7 +75,9 @@ add_subdirectory(plot)
 add_subdirectory(sweep)
 add_subdirectory(report)
 add_subdirectory(dataset)
+# stb_image decodes the base-colour textures of glTF meshes (engine/mesh_texture.h).
+find_library(VTR_STB_LIBRARY stb REQUIRED)
 target_link_libraries(vtr_engine
   PUBLIC vtr_render Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET
          Boost::headers
-  PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
+  PRIVATE TinyGLTF::TinyGLTF assimp::assimp ${VTR_STB_LIBRARY})

@@ -43,6 +43,7 @@ void AirMass::set_frame_motion(double altitude_m, const Eigen::Vector3d& v_frame
 }
 
 void AirMass::step(WarningLog& warnings) {
+  wake_.commit();
   if (environment_.turbulence.model != "dryden") return;
   if (!turbulence_) {
     const double airspeed = airspeed_mps();
@@ -68,8 +69,10 @@ void AirMass::step(WarningLog& warnings) {
   gust_W_mps_ = R_WG_ * Eigen::Vector3d(g.x(), -g.y(), -g.z());
 }
 
-Eigen::Vector3d AirMass::velocity_W_mps(const Eigen::Vector3d&) const {
-  return wind_W_mps_ + gust_W_mps_ - v_frame_W_mps_;
+Eigen::Vector3d AirMass::velocity_W_mps(const Eigen::Vector3d& p_W, std::size_t own_wake) const {
+  const Eigen::Vector3d mean = wind_W_mps_ + gust_W_mps_ - v_frame_W_mps_;
+  if (wake_.empty()) return mean;  // exactly the mean air: runs without rotors are unchanged
+  return mean + wake_.velocity_W_mps(p_W, own_wake);
 }
 
 const AirProperties& AirMass::properties(const Eigen::Vector3d&) const {

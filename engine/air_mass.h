@@ -1,6 +1,7 @@
 // The air of a run, owned by the environment (scenario `environment:`): ISA properties, a steady
-// wind and Dryden turbulence. Every model asks it for the air velocity and density at a world
-// point and time; published as World port "air" before any entity is built.
+// wind, Dryden turbulence and the rotor wakes (downwash, engine/rotor_wake.h) of multicopters.
+// Every model asks it for the air velocity and density at a world point and time; published as
+// World port "air" before any entity is built.
 //
 // Airborne scenarios use a flying tanker's trim frame as the world frame W: it moves at constant
 // velocity through the air (Galilean invariance: the same physics), so in W the tanker stands
@@ -15,6 +16,7 @@
 
 #include "engine/atmosphere.h"
 #include "engine/dryden_turbulence.h"
+#include "engine/rotor_wake.h"
 #include "engine/scenario.h"
 #include "engine/warning_log.h"
 
@@ -33,13 +35,20 @@ class AirMass {
   void set_frame_motion(double altitude_m, const Eigen::Vector3d& v_frame_W_mps,
                         const Eigen::Matrix3d& R_WF);
 
-  /// Advances the turbulence by one substep (no-op without turbulence). Throws RunFailure when
-  /// Dryden turbulence has no mean airspeed to be carried by.
+  /// Advances the turbulence by one substep (no-op without turbulence) and commits the rotor
+  /// wakes set since the last step. Throws RunFailure when Dryden turbulence has no mean airspeed
+  /// to be carried by.
   void step(WarningLog& warnings);
 
-  /// Air velocity in W at p_W and the current time, m/s: wind + gust - v_frame. The field is
-  /// uniform over the range (the Dryden model is a point model), so p_W does not change it.
-  Eigen::Vector3d velocity_W_mps(const Eigen::Vector3d& p_W) const;
+  /// Air velocity in W at p_W and the current time, m/s: wind + gust - v_frame (uniform over the
+  /// range: the Dryden model is a point model) plus the rotor wakes at p_W of every wake source
+  /// but `own_wake` (a multicopter asks without its own; RotorWake::kNoSource: all of them).
+  Eigen::Vector3d velocity_W_mps(const Eigen::Vector3d& p_W,
+                                 std::size_t own_wake = RotorWake::kNoSource) const;
+  /// The rotor wakes: multicopters add a source and set its discs every substep.
+  RotorWake& rotor_wake() { return wake_; }
+  /// The rotor wakes, read-only.
+  const RotorWake& rotor_wake() const { return wake_; }
   /// ISA properties at p_W (uniform: those of the frame's altitude; the range spans metres).
   const AirProperties& properties(const Eigen::Vector3d& p_W) const;
   /// The turbulence velocity now, in W, m/s (zero without turbulence).
@@ -59,6 +68,7 @@ class AirMass {
   std::unique_ptr<DrydenGust> turbulence_;
   Eigen::Matrix3d R_WG_ = Eigen::Matrix3d::Identity();  // Dryden axes (u ahead, v left, w up)
   Eigen::Vector3d gust_W_mps_ = Eigen::Vector3d::Zero();
+  RotorWake wake_;
 };
 
 }  // namespace vtr

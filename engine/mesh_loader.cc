@@ -15,6 +15,7 @@
 #include <iterator>
 #include <limits>
 
+#include "engine/gltf_materials.h"
 #include "engine/gltf_uris.h"
 #include "engine/input_error.h"
 #include "engine/mesh.h"
@@ -107,6 +108,25 @@ class AccessorReader {
   std::size_t count() const { return accessor_->count; }
   std::size_t components() const { return components_; }
 
+  // Component c of element `element` as a normalised accessor means it: unsigned integers / their
+  // maximum (TEXCOORD_n may be UNSIGNED_BYTE or UNSIGNED_SHORT normalised), floats as they are.
+  double normalized_component(std::size_t element, std::size_t c) const {
+    const double v = component(element, c);
+    if (!accessor_->normalized) return v;
+    switch (accessor_->componentType) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return v / 255.0;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return v / 65535.0;
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return std::max(v / 127.0, -1.0);
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return std::max(v / 32767.0, -1.0);
+      default:
+        return v;
+    }
+  }
+
   double component(std::size_t element, std::size_t c) const {
     const unsigned char* p = data_ + element * stride_ + c * component_size_;
     switch (accessor_->componentType) {
@@ -171,9 +191,44 @@ Eigen::Matrix4d gltf_to_vtr_axes() {
   return m;
 }
 
+// Appends the texture coordinates of the primitive's `vertex_count` vertices, the last ones of
+// out.positions_m, to out.uvs (zeros first for earlier untextured vertices): its TEXCOORD_<set>
+// when its material has a base-colour texture and it has that set (returns true). Else leaves
+// out.uvs (load_gltf pads it) and returns false, with a warning when the set is missing.
+bool append_gltf_uvs(const tinygltf::Model& model, const tinygltf::Primitive& primitive, int set,
+                     std::size_t vertex_count, TriangleMesh& out, const std::string& which,
+                     const std::string& path, const std::string& key_path) {
+  const auto texcoord = set < 0 ? primitive.attributes.end()
+                                : primitive.attributes.find("TEXCOORD_" + std::to_string(set));
+  if (texcoord == primitive.attributes.end()) {
+    if (set >= 0) {
+      out.load_warnings.push_back(which +
+                                  "a primitive whose material has a base-colour texture "
+                                  "lacks TEXCOORD_" +
+                                  std::to_string(set) + ": it gets the base colour factor alone");
+    }
+    return false;
+  }
+  AccessorReader uvs(model, texcoord->second, path, key_path);
+  if (uvs.components() != 2 || uvs.count() != vertex_count)
+    mesh_error(path, key_path,
+               which + "TEXCOORD_" + std::to_string(set) + " must be VEC2, one per POSITION");
+  out.uvs.resize(out.positions_m.size() - vertex_count, Eigen::Vector2f::Zero());
+  for (std::size_t i = 0; i < uvs.count(); ++i) {
+    const Eigen::Vector2f uv(static_cast<float>(uvs.normalized_component(i, 0)),
+                             static_cast<float>(uvs.normalized_component(i, 1)));
+    if (!uv.allFinite())
+      mesh_error(path, key_path,
+                 which + "TEXCOORD_" + std::to_string(set) + " element " + std::to_string(i) +
+                     " is not finite");
+    out.uvs.push_back(uv);
+  }
+  return true;
+}
+
 void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen::Matrix4d& parent,
-                      int depth, std::size_t& visits, TriangleMesh& out, const std::string& path,
-                      const std::string& key_path) {
+                      int depth, std::size_t& visits, GltfMaterials& materials, TriangleMesh& out,
+                      const std::string& path, const std::string& key_path) {
   if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()) || depth > 64) {
     mesh_error(path, key_path, "glTF node hierarchy is invalid");
   }
@@ -234,10 +289,27 @@ void append_gltf_node(const tinygltf::Model& model, int node_index, const Eigen:
         }
         out.triangles.push_back({base + indices[i], base + indices[i + 1], base + indices[i + 2]});
       }
+      int gltf_material = primitive.material;
+      if (gltf_material >= static_cast<int>(model.materials.size())) {
+        out.load_warnings.push_back(which + "a primitive refers to material " +
+                                    std::to_string(gltf_material) +
+                                    ", which does not exist: it gets the default material");
+        gltf_material = -1;
+      }
+      const bool textured = append_gltf_uvs(model, primitive, materials.texcoord_set(gltf_material),
+                                            positions.count(), out, which, path, key_path);
+      const std::size_t first =
+          out.parts.empty() ? 0 : out.parts.back().first_triangle + out.parts.back().triangle_count;
+      const std::size_t material = materials.material(gltf_material, textured, out);
+      if (!out.parts.empty() && out.parts.back().material == material) {
+        out.parts.back().triangle_count = out.triangles.size() - out.parts.back().first_triangle;
+      } else if (out.triangles.size() > first) {
+        out.parts.push_back({first, out.triangles.size() - first, material});
+      }
     }
   }
   for (int child : node.children)
-    append_gltf_node(model, child, world, depth + 1, visits, out, path, key_path);
+    append_gltf_node(model, child, world, depth + 1, visits, materials, out, path, key_path);
 }
 
 // tinygltf's file access for the buffers and images a glTF names: shipped files from the
@@ -292,6 +364,7 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& path,
   files.user_data = &base_dir;
   loader.SetFsCallbacks(files);
   tinygltf::Model model;
+  loader.SetImageLoader(&keep_encoded_gltf_image, &model);
   std::string error, warning;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     mesh_error(path, key_path, "glTF file larger than 4 GiB");
@@ -323,7 +396,16 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& path,
     for (int i = 0; i < static_cast<int>(model.nodes.size()); ++i) roots.push_back(i);
   }
   std::size_t visits = 0;
-  for (int node : roots) append_gltf_node(model, node, root, 0, visits, mesh, path, key_path);
+  GltfMaterials materials(model, path, key_path);
+  for (int node : roots)
+    append_gltf_node(model, node, root, 0, visits, materials, mesh, path, key_path);
+  if (mesh.textures.empty()) {  // no base-colour texture: a plain mesh, as before textures
+    mesh.uvs.clear();
+    mesh.materials.clear();
+    mesh.parts.clear();
+  } else {
+    mesh.uvs.resize(mesh.positions_m.size(), Eigen::Vector2f::Zero());
+  }
   return mesh;
 }
 

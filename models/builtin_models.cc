@@ -7,8 +7,10 @@
 #include "models/hose_drogue.h"
 #include "models/ma3_drogue.h"
 #include "models/mock_drogue.h"
+#include "models/multicopter.h"
 #include "models/pseudo_receiver.h"
 #include "models/receiver_aircraft.h"
+#include "models/refuelling_boom.h"
 #include "models/tanker.h"
 
 namespace vtr {
@@ -21,8 +23,10 @@ void register_builtin_models(Extensions& extensions) {
   extensions.models.add(hose_drogue_model_type());
   extensions.models.add(ma3_drogue_model_type());
   extensions.models.add(mock_drogue_model_type());
+  extensions.models.add(multicopter_model_type());
   extensions.models.add(pseudo_receiver_model_type());
   extensions.models.add(receiver_aircraft_model_type());
+  extensions.models.add(refuelling_boom_model_type());
   extensions.models.add(tanker_model_type());
 }
 

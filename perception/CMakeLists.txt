@@ -1,6 +1,6 @@
 # Flight code: Eigen, OpenCV, one point-cloud library (Open3D) and vtr_interfaces only (checked by
 # vtr_check_flight_code_dependencies in the root CMakeLists.txt).
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d features2d)
 # Open3D 0.16 (Debian libopen3d-dev): ICP, FPFH and Fast Global Registration. Its imported target
 # brings only Eigen and fmt; kept PRIVATE so that its headers stay out of perception's headers.
 find_package(Open3D REQUIRED)
@@ -22,7 +22,10 @@ find_library(VTR_GOMP_LIBRARY NAMES libgomp.so.1 gomp REQUIRED)
 
 vtr_library(vtr_perception circle_fit.cc drogue_centre.cc lidar_point_cloud.cc
   pixel_projection.cc stereo_rectifier.cc stereo_disparity.cc stereo_cloud.cc
-  cloud_registration.cc equivalence_ratio.cc)
+  cloud_registration.cc equivalence_ratio.cc
+  # seed 004 Sec. 2: red markers, Kuhn-Munkres, binocular LHM, the marker pose tracker
+  hungarian_assignment.cc lhm_pose.cc marker_detection.cc marker_matching.cc
+  marker_pose_tracker.cc)
 # opencv_core is public: the stereo headers take and return cv::Mat.
 target_link_libraries(vtr_perception PUBLIC vtr_interfaces Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_calib3d Open3D::Open3D ${VTR_GOMP_LIBRARY})
+  PRIVATE opencv_imgproc opencv_calib3d opencv_features2d Open3D::Open3D ${VTR_GOMP_LIBRARY})

@@ -65,6 +65,32 @@ Eigen::Vector2d project_opencv(const Eigen::Matrix3d& K, const Eigen::Matrix<dou
   return {K(0, 0) * xd + K(0, 1) * yd + K(0, 2), K(1, 1) * yd + K(1, 2)};
 }
 
+// One camera image as a dataset image (file suffix NAME).
+DatasetImage dataset_image(const std::string& name, const CameraImage& c) {
+  DatasetImage image;
+  image.name = name;
+  image.unit = c.bit_depth == 16 ? "counts" : "sRGB";
+  image.rows = c.height;
+  image.cols = c.width;
+  image.channels = c.channels;
+  image.bit_depth = c.bit_depth;
+  image.u8 = c.pixels8;
+  image.u16 = c.pixels16;
+  return image;
+}
+
+// The right camera of a pair, in OpenCV's stereoCalibrate convention (X_right = R X_left + T).
+nlohmann::json stereo_extra(const StereoCameraFrame& f) {
+  const StereoCalibration& cal = f.calibration;
+  nlohmann::json K2 = nlohmann::json::array(), R = K2, T = K2, D2 = K2;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K2.push_back(cal.K2(r, c)), R.push_back(cal.R(r, c));
+  for (int i = 0; i < 3; ++i) T.push_back(cal.T[i]);
+  for (int i = 0; i < 5; ++i) D2.push_back(cal.D2[i]);
+  return {{"baseline_m", cal.T.norm()}, {"K_right", K2},       {"distortion_right_opencv", D2},
+          {"R_right_left", R},          {"T_right_left_m", T}, {"t_right_s", f.stamp_right_s}};
+}
+
 }  // namespace
 
 std::vector<CameraLabelledEntity> camera_labelled_entities(const World& world,
@@ -171,16 +197,8 @@ DatasetSample camera_dataset_sample(const StereoCameraFrame& f, const CameraTrut
           .toRotationMatrix();
   s.X_WS.translation() = Eigen::Vector3d(f.p_WS_m[0], f.p_WS_m[1], f.p_WS_m[2]);
   s.has_point_cloud = false;
-  DatasetImage image;
-  image.name = "left";
-  image.unit = f.left.bit_depth == 16 ? "counts" : "sRGB";
-  image.rows = f.left.height;
-  image.cols = f.left.width;
-  image.channels = f.left.channels;
-  image.bit_depth = f.left.bit_depth;
-  image.u8 = f.left.pixels8;
-  image.u16 = f.left.pixels16;
-  s.images.push_back(std::move(image));
+  s.images.push_back(dataset_image("left", f.left));
+  if (f.stereo) s.images.push_back(dataset_image("right", f.right));
   std::vector<float> depth = truth.depth_z_m;
   for (float& z : depth)
     if (!(z > 0.0f)) z = std::numeric_limits<float>::quiet_NaN();
@@ -190,6 +208,7 @@ DatasetSample camera_dataset_sample(const StereoCameraFrame& f, const CameraTrut
              {"width", width},
              {"height", height},
              {"K_convention", "OpenCV: pixel centres at integer coordinates"}};
+  if (f.stereo) s.extra["stereo"] = stereo_extra(f);
 
   std::set<std::uint32_t> seen;
   for (std::uint32_t id : truth.object_id)

@@ -104,9 +104,15 @@ void photon_transfer_stage(const std::vector<float>& mean_electrons, int channel
     const double offset = has_offset ? maps.dsnu_e[p] : 0.0;
     for (int c = 0; c < channels; ++c, ++i) {
       const double signal = std::max(0.0, mean_electrons[i] * gain);
-      double e = params.shot_noise ? shot_noise_electrons(signal, stream) : signal;
-      e += offset;
-      if (read_sigma > 0.0) e += read_sigma * stream.normal();
+      double e;
+      if (params.shot_noise && signal >= kPoissonNormalThreshold_e) {
+        // Shot noise is normal here and read noise is normal and independent of it: their sum
+        // is one normal of the summed variance (the same distribution, half the draws).
+        e = signal + offset + std::sqrt(signal + read_sigma * read_sigma) * stream.normal();
+      } else {
+        e = (params.shot_noise ? shot_noise_electrons(signal, stream) : signal) + offset;
+        if (read_sigma > 0.0) e += read_sigma * stream.normal();
+      }
       dn[i] = to_dn(std::clamp(e, 0.0, params.full_well_e));
     }
   }

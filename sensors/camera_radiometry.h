@@ -71,7 +71,9 @@ double shot_noise_electrons(double mean_e, RandomStream& stream);
 ///   e = shot(max(0, mean * prnu_gain[pixel])) + dsnu_e[pixel] + N(0, read_sigma_e),
 /// clipped to [0, full_well_e], then DN = round(e / K) clipped to [0, 2^bit_depth - 1].
 /// shot() is the identity when shot_noise is false; the dark offset carries no temporal noise
-/// of its own (fold dark-current shot noise into read_sigma_e). Empty maps mean gain 1, offset 0;
+/// of its own (fold dark-current shot noise into read_sigma_e). Where shot noise is normal
+/// (signal >= kPoissonNormalThreshold_e) shot and read noise are one draw of their summed
+/// variance, N(0, sqrt(signal + read_sigma_e^2)). Empty maps mean gain 1, offset 0;
 /// otherwise they have one entry per pixel. Disabled: DN = round(mean / K), clipped, no draws.
 /// Throws std::invalid_argument on a bad bit depth, channel count or map size.
 void photon_transfer_stage(const std::vector<float>& mean_electrons, int channels,

@@ -9,11 +9,32 @@ target_compile_definitions(vtr_test_support PUBLIC
   VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VTR_BINARY="$<TARGET_FILE:vtr>")
 
+# One precompiled header for every test program (tests/test_pch.h): GoogleTest, Eigen, json and
+# the standard library are parsed once instead of once per test file. The owner target carries
+# only the flags every test shares (GoogleTest's GTEST_HAS_PTHREAD), so the header is valid for
+# all of them; -Winvalid-pch with -Werror turns a mismatch into an error instead of a silent
+# slow path. VTR_TEST_PCH=OFF builds without it.
+option(VTR_TEST_PCH "Precompile tests/test_pch.h for the test programs" ON)
+if(VTR_TEST_PCH)
+  add_library(vtr_test_pch OBJECT test_pch.cc)
+  target_include_directories(vtr_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(vtr_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_precompile_headers(vtr_test_pch PRIVATE test_pch.h)
+endif()
+
 # vtr_test(NAME SOURCE LIBS... [LABELS l1;l2])
 function(vtr_test name source)
   cmake_parse_arguments(arg "" "" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main)
+  if(VTR_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM vtr_test_pch)
+    # GCC 12 loses the system-header mark of precompiled libstdc++ code, and at -O2 its known
+    # false -Warray-bounds/-Wstringop-overflow on std::string's operator+ (GCC bug 105651) then
+    # reach the test files; the library code keeps both warnings.
+    target_compile_options(${name} PRIVATE
+      $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set(label unit)
   if(arg_LABELS)
@@ -151,11 +172,9 @@ vtr_test(params_test engine/params_test.cc LIBS vtr_test_support)
 vtr_test(runner_test engine/runner_test.cc LIBS vtr_test_support)
 vtr_test(shipped_files_test engine/shipped_files_test.cc LIBS vtr_test_support)
 vtr_test(shipped_scenarios_test engine/shipped_scenarios_test.cc LIBS vtr_test_support)
-vtr_test(progress_bar_test apps/progress_bar_test.cc)
-target_sources(progress_bar_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/progress_bar.cc)
-vtr_test(describe_command_test apps/describe_command_test.cc LIBS vtr_test_support LABELS integration)
-target_sources(describe_command_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/describe_command.cc
-                                             ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)
+vtr_test(progress_bar_test apps/progress_bar_test.cc LIBS vtr_app_commands)
+vtr_test(describe_command_test apps/describe_command_test.cc LIBS vtr_test_support vtr_app_commands
+         LABELS integration)
 add_dependencies(describe_command_test vtr)
 # docs/reference.md must be what `vtr describe --markdown` prints now.
 add_test(NAME docs_reference
@@ -217,11 +236,9 @@ vtr_test(c12_receiver_test models/c12_receiver_test.cc LIBS vtr_test_support LAB
 # calibration images (issue 16)
 vtr_test(checkerboard_test models/checkerboard_test.cc LIBS vtr_test_support)
 vtr_test(calibration_images_command_test apps/calibration_images_command_test.cc
-         LIBS vtr_test_support opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
+         LIBS vtr_test_support vtr_app_commands opencv_core opencv_imgproc opencv_calib3d
+              opencv_imgcodecs
          LABELS render)
-target_sources(calibration_images_command_test PRIVATE
-               ${PROJECT_SOURCE_DIR}/apps/calibration_images_command.cc
-               ${PROJECT_SOURCE_DIR}/apps/progress_bar.cc ${PROJECT_SOURCE_DIR}/apps/scenario_source.cc)
 add_dependencies(calibration_images_command_test vtr)
 
 # datasets: cameras and BOP (issue 16)
@@ -231,3 +248,33 @@ vtr_test(camera_dataset_sample_test pipelines/camera_dataset_sample_test.cc LIBS
 vtr_test(bop_dataset_test integration/bop_dataset_test.cc LIBS vtr_test_support ${STB_LIBRARY}
          LABELS "integration;render")
 add_dependencies(bop_dataset_test vtr)
+# glTF base-colour textures for the EO camera (issue 16 item 1).
+vtr_test(gltf_materials_test engine/gltf_materials_test.cc LIBS vtr_test_support)
+vtr_test(gl_texture_test engine/render/gl_texture_test.cc LIBS vtr_test_support LABELS render)
+
+# multicopter model and mixer (issue 17, item 1)
+vtr_test(multicopter_mixer_test controllers/multicopter_mixer_test.cc LIBS vtr_controllers)
+vtr_test(multicopter_test models/multicopter_test.cc LIBS vtr_test_support LABELS physics)
+
+# controllers: multicopter cascade, potential field, boom pointing (issue 17 item 6)
+vtr_test(multicopter_cascade_test controllers/multicopter_cascade_test.cc LIBS vtr_controllers)
+vtr_test(potential_field_test controllers/potential_field_test.cc LIBS vtr_controllers)
+vtr_test(boom_pointing_test controllers/boom_pointing_test.cc LIBS vtr_controllers)
+
+# perception: red markers, Kuhn-Munkres, binocular LHM, marker pose tracker (issue 17 item 5)
+vtr_test(hungarian_assignment_test perception/hungarian_assignment_test.cc LIBS vtr_perception)
+vtr_test(lhm_pose_test perception/lhm_pose_test.cc LIBS vtr_perception)
+vtr_test(marker_detection_test perception/marker_detection_test.cc
+         LIBS vtr_perception opencv_core opencv_imgproc opencv_calib3d)
+vtr_test(marker_matching_test perception/marker_matching_test.cc LIBS vtr_perception)
+vtr_test(marker_pose_tracker_test perception/marker_pose_tracker_test.cc
+         LIBS vtr_perception opencv_core opencv_imgproc)
+
+# refuelling boom model (issue 17, item 3)
+vtr_test(refuelling_boom_test models/refuelling_boom_test.cc LIBS vtr_test_support LABELS physics)
+
+# downwash (rotor wake) and receiver markers (issue 17, items 2 and 4)
+vtr_test(rotor_wake_test engine/rotor_wake_test.cc LIBS vtr_engine)
+vtr_test(multicopter_downwash_test models/multicopter_downwash_test.cc LIBS vtr_test_support LABELS physics)
+vtr_test(multicopter_markers_test models/multicopter_markers_test.cc
+         LIBS vtr_test_support vtr_perception opencv_core opencv_imgproc opencv_imgcodecs LABELS render)

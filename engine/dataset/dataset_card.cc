@@ -91,7 +91,10 @@ std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& wri
           "optical axis; OpenCV's pixel convention: the centre of pixel (row r, col c) is at "
           "u = c, v = r.\n"
        << "- `K` is row-major [fx 0 cx; 0 fy cy; 0 0 1] in pixels in that convention "
-          "(u = fx x/z + cx); distortion is OpenCV's k1 k2 p1 p2 k3.\n";
+          "(u = fx x/z + cx); distortion is OpenCV's k1 k2 p1 p2 k3.\n"
+       << "- A stereo pair's right image is the right camera's (native format: "
+          "`_right.png`, its calibration in the labels' `stereo`, X_right = R X_left + T); "
+          "every label is the left view's.\n";
   } else {
     md << "- SI units: metres, seconds, radians in files; intensity in 12-bit ADC counts.\n"
        << "- World frame: right-handed, z up (REP-103). Sensor optical frame: x right, y down, "

@@ -14,6 +14,7 @@
 #include "engine/render/gl_program.h"
 #include "engine/render/mesh_closure.h"
 #include "engine/render/osmesa_context.h"
+#include "engine/render/srgb.h"
 
 namespace vtr {
 namespace {
@@ -23,15 +24,18 @@ namespace {
 const char* const kVertexShader = R"(#version 450 core
 #extension GL_ARB_shader_viewport_layer_array : require
 layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec2 a_uv;
 uniform mat4 u_model_view[2];
 uniform mat4 u_projection;
 out vec3 v_position_optical;
 out vec3 v_position_object;
+out vec2 v_uv;
 flat out int v_layer;
 void main() {
   vec4 p = u_model_view[gl_InstanceID] * vec4(a_position, 1.0);
   v_position_optical = p.xyz;
   v_position_object = a_position;
+  v_uv = a_uv;
   v_layer = gl_InstanceID;
   gl_Layer = gl_InstanceID;
   gl_Position = u_projection * p;
@@ -41,11 +45,13 @@ void main() {
 // Output 0: radial range from the optical-frame position (never from the depth buffer) and the
 // face normal from screen-space derivatives of that position; ids. Outputs 1 and 2 (the shading
 // channels, only when the view asked for them): linear RGB radiance (Lambert + normalised
-// Blinn-Phong under a sun and an ambient sky, RenderMaterial's pattern in the object frame),
-// in-band IR radiance, the camera-facing normal and the z-depth.
+// Blinn-Phong under a sun and an ambient sky, RenderMaterial's pattern in the object frame, times
+// a textured mesh part's base colour: factor * its texture, linearised before upload),
+// in-band IR radiance (never textured), the camera-facing normal and the z-depth.
 const char* const kFragmentShader = R"(#version 450 core
 in vec3 v_position_optical;
 in vec3 v_position_object;
+in vec2 v_uv;
 flat in int v_layer;
 uniform vec2 u_ids;  // (object id, material index)
 uniform bool u_shading;
@@ -60,6 +66,10 @@ uniform float u_pattern_size;
 uniform uint u_pattern_seed;
 uniform float u_ir;
 uniform float u_ir_dark;
+uniform bool u_has_base;  // a textured mesh's part: its base colour multiplies the albedo
+uniform vec3 u_base_color;
+uniform bool u_textured;
+uniform sampler2D u_base_texture;  // linear RGB (GL_RGB16F)
 layout(location = 0) out vec4 o_range;
 layout(location = 1) out vec4 o_color;
 layout(location = 2) out vec4 o_normal;
@@ -128,6 +138,11 @@ void main() {
   vec3 n_object = cross(dFdx(v_position_object), dFdy(v_position_object));
   float pattern = pattern_factor(v_position_object, n_object);
   vec3 albedo = u_albedo * pattern;
+  if (u_has_base) {
+    vec3 base = u_base_color;
+    if (u_textured) base *= texture(u_base_texture, v_uv).rgb;
+    albedo *= base;
+  }
   vec3 s = u_sun_optical[v_layer];
   float cos_sun = max(dot(n, s), 0.0);
   vec3 radiance = albedo / kPi * u_sun_irradiance * (cos_sun + u_ambient);
@@ -180,6 +195,12 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     u_pattern_seed_ = at("u_pattern_seed");
     u_ir_ = at("u_ir");
     u_ir_dark_ = at("u_ir_dark");
+    u_has_base_ = at("u_has_base");
+    u_base_color_ = at("u_base_color");
+    u_textured_ = at("u_textured");
+    glUseProgram(program_);
+    glUniform1i(at("u_base_texture"), 0);  // texture unit 0
+    glUseProgram(0);
   }
 
   ~GlRangeRenderer() override {
@@ -188,6 +209,8 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
       glDeleteVertexArrays(1, &m.vao);
       glDeleteBuffers(1, &m.vertices);
       glDeleteBuffers(1, &m.indices);
+      glDeleteBuffers(1, &m.uvs);
+      glDeleteTextures(static_cast<GLsizei>(m.textures.size()), m.textures.data());
     }
     for (auto& c : cameras_) {
       glDeleteFramebuffers(1, &c.fbo);
@@ -224,6 +247,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(std::uint32_t) * 3),
                  mesh.triangles.data(), GL_STATIC_DRAW);
+    if (!mesh.parts.empty()) upload_textured_parts(mesh, m);
     glBindVertexArray(0);
     meshes_.push_back(m);
     return meshes_.size() - 1;
@@ -416,9 +440,19 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
 
  private:
   static constexpr int kMaxLayers = 2;
+  /// A run of a textured mesh's triangles with one base colour.
+  struct DrawPart {
+    const void* first_index = nullptr;  ///< byte offset into the index buffer
+    GLsizei index_count = 0;
+    Eigen::Vector3f base_color{1.0f, 1.0f, 1.0f};  ///< linear factor
+    GLuint texture = 0;                            ///< 0: the factor alone
+  };
   struct Mesh {
     GLuint vao = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
+    GLuint uvs = 0;                ///< textured mesh: texture coordinates (attribute 1)
+    std::vector<GLuint> textures;  ///< textured mesh: GL_SRGB8 textures, mipmapped
+    std::vector<DrawPart> parts;   ///< textured mesh: one draw each when shading; else empty
     BoundingSphere bounds;
     GLenum cull_face = GL_NONE;  ///< GL_BACK or GL_FRONT for a closed mesh, else GL_NONE
   };
@@ -476,9 +510,74 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
                   static_cast<float>(object.material_index));
       if (camera.shading) set_material_uniforms(camera, object.material_index);
       glBindVertexArray(mesh.vao);
-      glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, layers);
+      if (!camera.shading || mesh.parts.empty()) {
+        if (camera.shading) glUniform1i(u_has_base_, 0);
+        glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, layers);
+        continue;
+      }
+      glUniform1i(u_has_base_, 1);
+      glActiveTexture(GL_TEXTURE0);
+      for (const DrawPart& part : mesh.parts) {
+        glUniform3f(u_base_color_, part.base_color.x(), part.base_color.y(), part.base_color.z());
+        glUniform1i(u_textured_, part.texture != 0 ? 1 : 0);
+        glBindTexture(GL_TEXTURE_2D, part.texture);
+        glDrawElementsInstanced(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, part.first_index,
+                                layers);
+      }
+      glBindTexture(GL_TEXTURE_2D, 0);
     }
     glBindVertexArray(0);
+  }
+
+  // A textured mesh (its VAO bound): texture coordinates as attribute 1, each texture as a
+  // mipmapped GL_RGB16F texture of linear values (srgb_to_linear on the CPU, exact to half-float
+  // precision, where GL_SRGB8 decoding in llvmpipe is off by up to 2 % in dark texels), filtered
+  // and mipmapped in linear space, with its sampler's wrap and filters; and the draw parts.
+  static void upload_textured_parts(const TriangleMesh& mesh, Mesh& m) {
+    glGenBuffers(1, &m.uvs);
+    glBindBuffer(GL_ARRAY_BUFFER, m.uvs);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.uvs.size() * sizeof(float) * 2),
+                 mesh.uvs.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector2f), nullptr);
+    glEnableVertexAttribArray(1);
+    m.textures.resize(mesh.textures.size());
+    glGenTextures(static_cast<GLsizei>(m.textures.size()), m.textures.data());
+    std::array<float, 256> linear{};
+    for (int v = 0; v < 256; ++v) linear[v] = srgb_to_linear(static_cast<std::uint8_t>(v));
+    std::vector<float> rows;  // at most about 1M texels converted at a time
+    for (std::size_t i = 0; i < mesh.textures.size(); ++i) {
+      const MeshTexture& t = mesh.textures[i];
+      GLsizei levels = 1;
+      while ((std::max(t.width, t.height) >> levels) > 0) ++levels;
+      glBindTexture(GL_TEXTURE_2D, m.textures[i]);
+      glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGB16F, t.width, t.height);
+      const int chunk = std::max(1, (1 << 20) / t.width);
+      for (int row = 0; row < t.height; row += chunk) {
+        const int count = std::min(chunk, t.height - row);
+        const std::size_t begin = static_cast<std::size_t>(row) * t.width * 3;
+        rows.resize(static_cast<std::size_t>(count) * t.width * 3);
+        for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = linear[t.srgb_rgb[begin + k]];
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, row, t.width, count, GL_RGB, GL_FLOAT, rows.data());
+      }
+      glGenerateMipmap(GL_TEXTURE_2D);
+      // MeshTexture numbers wrap modes and filters as GL does.
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, t.wrap_s);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, t.wrap_t);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, t.mag_filter);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, t.min_filter);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    for (const MeshPart& part : mesh.parts) {
+      const MeshMaterial& material = mesh.materials[part.material];
+      DrawPart d;
+      d.first_index =
+          reinterpret_cast<const void*>(part.first_triangle * 3 * sizeof(std::uint32_t));
+      d.index_count = static_cast<GLsizei>(part.triangle_count * 3);
+      d.base_color = material.base_color_factor;
+      if (material.base_color_texture >= 0)
+        d.texture = m.textures[static_cast<std::size_t>(material.base_color_texture)];
+      m.parts.push_back(d);
+    }
   }
 
   void set_material_uniforms(const Camera& camera, std::uint16_t material_index) const {
@@ -516,6 +615,7 @@ class GlRangeRenderer final : public PlacedObjectRenderer {
   GLint u_sun_optical_ = -1, u_sun_irradiance_ = -1, u_ambient_ = -1, u_albedo_ = -1;
   GLint u_specular_ = -1, u_shininess_ = -1, u_pattern_ = -1, u_pattern_size_ = -1;
   GLint u_pattern_seed_ = -1, u_ir_ = -1, u_ir_dark_ = -1;
+  GLint u_has_base_ = -1, u_base_color_ = -1, u_textured_ = -1;
   std::vector<Mesh> meshes_;
   std::vector<Camera> cameras_;
 };

@@ -190,8 +190,8 @@ TEST(Sweep, CollectRefusesAManifestWhoseRunsAreNotItsOwnAndTouchesNothing) {
 
 TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
   const std::string dir = test::make_temp_dir("sweep-kill");
-  // 12 runs of 10 s of simulation each (a few tenths of a second of wall time).
-  const std::string sweep = write_sweep(dir, 10.0, "[30, 45, 9, 20]", 3);
+  // 12 runs of 5 s of simulation each (a few tenths of a second of wall time).
+  const std::string sweep = write_sweep(dir, 5.0, "[30, 45, 9, 20]", 3);
   const std::string sweep_dir = dir + "/out";
   std::string pid_text;
   ASSERT_EQ(test::run_shell(kVtr + " sweep " + sweep + " --jobs 2 --out " + sweep_dir +
@@ -253,7 +253,7 @@ TEST(Sweep, ResumeAfterSigkillLosesNothingRepeatsNothingAndCountsNoPartialRun) {
 
 TEST(Sweep, SigtermStopsTheSweepWithExit130AndTheRestResumes) {
   const std::string dir = test::make_temp_dir("sweep-term");
-  const std::string sweep = write_sweep(dir, 10.0, "[30, 45, 9, 20]", 2);
+  const std::string sweep = write_sweep(dir, 5.0, "[30, 45, 9, 20]", 2);
   const std::string sweep_dir = dir + "/out";
   std::vector<std::string> args = {kVtr, "sweep", sweep, "--out", sweep_dir};
   std::vector<char*> argv;

@@ -43,14 +43,16 @@ ConfigNode params_node(const std::string& yaml) {
 
 // The minimal params mapping of each type: its required keys only.
 std::string minimal_params(const std::string& type) {
+  if (type == "refuelling_boom") return "{mount: {entity: tanker/body}}";
   return type == "hose_drogue" || type == "c12_receiver" ? "{tanker: tanker}" : "{}";
 }
 
 TEST(BuiltinModels, RegistersExactlyTheShippedModelTypes) {
   const Extensions e = registered();
   const std::vector<std::string> expected = {
-      "c12_receiver", "checkerboard", "conference_room", "ground_robot",      "hose_drogue",
-      "ma3_drogue",   "mock_drogue",  "pseudo_receiver", "receiver_aircraft", "tanker"};
+      "c12_receiver",    "checkerboard",      "conference_room", "ground_robot",
+      "hose_drogue",     "ma3_drogue",        "mock_drogue",     "multicopter",
+      "pseudo_receiver", "receiver_aircraft", "refuelling_boom", "tanker"};
   EXPECT_EQ(e.models.names(), expected);
   // Models only: sensors and pipelines register elsewhere.
   EXPECT_TRUE(e.sensors.names().empty());

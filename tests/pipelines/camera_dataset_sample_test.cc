@@ -203,5 +203,50 @@ TEST(CameraDatasetSample, LabelsFromTheFrameAndTheWorld) {
   EXPECT_EQ((*d.distortion_opencv)[0], -0.2);
 }
 
+TEST(CameraDatasetSample, AStereoPairAlsoStoresTheRightImageAndItsCalibration) {
+  const test::SpawnedScenario spawned = test::spawn_text(kScene);
+  const World& world = *spawned.world;
+  StereoCameraFrame f;
+  f.stereo = true;
+  f.stamp_s = 0.7;
+  f.stamp_right_s = 0.71;
+  f.band = "lwir";
+  for (CameraImage* image : {&f.left, &f.right}) {
+    image->width = kW;
+    image->height = kH;
+    image->channels = 1;
+    image->bit_depth = 16;
+  }
+  f.left.pixels16.assign(kW * kH, 100);
+  f.right.pixels16.assign(kW * kH, 200);
+  f.calibration.K1 << 100, 0, 49.5, 0, 100, 39.5, 0, 0, 1;
+  f.calibration.K2 << 101, 0, 48.5, 0, 101, 38.5, 0, 0, 1;
+  f.calibration.T = Eigen::Vector3d(-0.5, 0, 0);  // right camera 0.5 m to the left camera's +x
+  CameraTruth truth;
+  truth.width = kW;
+  truth.height = kH;
+  truth.depth_z_m.assign(kW * kH, 0.0f);
+  truth.object_id.assign(kW * kH, 0);
+  const DatasetSample s = camera_dataset_sample(f, truth, "cam", {}, world, 0.1, 5000);
+  ASSERT_EQ(s.images.size(), 2u);
+  EXPECT_EQ(s.images[0].name, "left");
+  EXPECT_EQ(s.images[0].u16.front(), 100);
+  EXPECT_EQ(s.images[1].name, "right");
+  EXPECT_EQ(s.images[1].unit, "counts");
+  EXPECT_EQ(s.images[1].u16.front(), 200);
+  const nlohmann::json& stereo = s.extra["stereo"];
+  EXPECT_EQ(stereo["baseline_m"], 0.5);
+  EXPECT_EQ(stereo["T_right_left_m"], nlohmann::json({-0.5, 0.0, 0.0}));
+  EXPECT_EQ(stereo["K_right"][0], 101.0);
+  EXPECT_EQ(stereo["K_right"][5], 38.5);
+  EXPECT_EQ(stereo["R_right_left"][4], 1.0);
+  EXPECT_EQ(stereo["t_right_s"], 0.71);
+  // A mono camera has neither.
+  f.stereo = false;
+  const DatasetSample mono = camera_dataset_sample(f, truth, "cam", {}, world, 0.1, 5000);
+  EXPECT_EQ(mono.images.size(), 1u);
+  EXPECT_FALSE(mono.extra.contains("stereo"));
+}
+
 }  // namespace
 }  // namespace vtr

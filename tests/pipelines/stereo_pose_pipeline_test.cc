@@ -12,14 +12,15 @@
 namespace vtr {
 namespace {
 
-// The receiver starts 6.6 m from the cameras and drives 3.5 m towards them at 1 m/s.
+// The receiver starts 5.6 m from the cameras and drives 2.2 m towards them at 1 m/s: 12 frames
+// at 5 Hz, the last 9 within 5 m.
 ScenarioOverrides short_approach() {
   ScenarioOverrides o;
-  o.set = {"duration_s=4",
-           "entities.receiver.pose.xyz_m=[7.2, 0, 1.5]",
-           "entities.receiver.params.approach_distance_m=3.5",
+  o.set = {"duration_s=2.2",
+           "entities.receiver.pose.xyz_m=[6.2, 0, 1.5]",
+           "entities.receiver.params.approach_distance_m=2.2",
            "entities.receiver.params.start_delay_s=0",
-           "pipelines.pose.expected_xyz_m=[6.6, 0, 1.3]",
+           "pipelines.pose.expected_xyz_m=[5.6, 0, 1.3]",
            "sensors.eo.record=false"};
   return o;
 }
@@ -78,12 +79,12 @@ TEST(StereoPose, AMonoCameraAndATooSmallBlockAreRefusedAtLoad) {
 
 TEST(StereoPose, SameSeedSameEstimates) {
   ScenarioOverrides o = short_approach();
-  o.set[0] = "duration_s=1";
+  o.set[0] = "duration_s=0.6";
   std::string a, b;
   run_shipped("stereo_pseudo_receiver_eo.yaml", o, "det-a", &a);
   run_shipped("stereo_pseudo_receiver_eo.yaml", o, "det-b", &b);
   const std::string estimates = test::read_file(a + "/estimates.csv");
-  EXPECT_GT(estimates.size(), 200u);
+  EXPECT_GT(estimates.size(), 100u);
   EXPECT_EQ(test::read_file(b + "/estimates.csv"), estimates);
 }
 

@@ -64,5 +64,32 @@ TEST(CameraParams, RateMustDivideThePhysicsRate) {
   EXPECT_NE(test::load_error(kScenario, o).find("bit_depth"), std::string::npos);
 }
 
+TEST(CameraParams, RenderBuffersAreBoundedAtLoad) {
+  // 4096 x 4096, stereo, 4 samples: 2 layers x (four RGBA32F + depth + 4 x 20 B MSAA) per pixel
+  // = 16.8 M x 2 x 148 B = 4.63 GiB, over the 4 GiB budget.
+  ScenarioOverrides o;
+  o.set = {"sensors.cam.resolution=[4096, 4096]", "sensors.cam.stereo={baseline_m: 0.3}",
+           "sensors.cam.antialias_samples=4"};
+  const std::string big = test::load_error(kScenario, o);
+  EXPECT_NE(big.find("sensors.cam.resolution: this camera's render buffers would take 4.6"),
+            std::string::npos)
+      << big;
+  EXPECT_NE(big.find("GiB (resolution x stereo x antialias_samples); at most 4 GiB"),
+            std::string::npos)
+      << big;
+  // The same camera mono without MSAA: 16.8 M x 68 B = 1.06 GiB, accepted.
+  o.set = {"sensors.cam.resolution=[4096, 4096]"};
+  EXPECT_EQ(test::load_text(kScenario, o).sensors[0].params.get<CameraParams>().width, 4096);
+  // Strong barrel distortion: the image's border comes from rays 2.7x further out, so the
+  // covering render would be 10916 x 8187 pixels.
+  o.set = {"sensors.cam.resolution=[4096, 3072]", "sensors.cam.fov_deg=60",
+           "sensors.cam.distortion={k1: -0.5, k2: 0.1}"};
+  const std::string wide = test::load_error(kScenario, o);
+  EXPECT_NE(wide.find("sensors.cam.distortion: this distortion needs a 10916 x 8187 render to "
+                      "cover the image; at most 8192 x 8192"),
+            std::string::npos)
+      << wide;
+}
+
 }  // namespace
 }  // namespace vtr
