@@ -16,10 +16,9 @@ pass through one another but share no vertex. glTF is +Y up, +Z front, so a vtr 
 is written as glTF (y, z, x). Run from the repository root:
     python3 scripts/make_c12_receiver_gltf.py
 """
-import base64
-import json
 import math
-import struct
+
+import gltf_writer
 
 SPAN = 16.16                      # seed 003 Eq. 5 (54 ft 6 in, as the seed converts it)
 LENGTH = 13.34                    # 43 ft 9 in
@@ -262,33 +261,8 @@ def stack(p0, d):
 
 def write_gltf(path, name, mesh):
     check_closed(name, mesh)
-    gl = [(y, z, x) for (x, y, z) in mesh.v]  # vtr (x, y, z) -> glTF (y, z, x)
-    idx = b"".join(struct.pack("<3I", *t) for t in mesh.f)
-    pos = b"".join(struct.pack("<3f", *p) for p in gl)
-    data = idx + pos
-    lo = [min(p[i] for p in gl) for i in range(3)]
-    hi = [max(p[i] for p in gl) for i in range(3)]
-    doc = {
-        "asset": {"version": "2.0", "generator": "vtr scripts/make_c12_receiver_gltf.py"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0, "name": name}],
-        "meshes": [{"name": name, "primitives": [{"attributes": {"POSITION": 1}, "indices": 0,
-                                                  "mode": 4}]}],
-        "buffers": [{"byteLength": len(data),
-                     "uri": "data:application/octet-stream;base64," +
-                            base64.b64encode(data).decode()}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": len(idx), "target": 34963},
-            {"buffer": 0, "byteOffset": len(idx), "byteLength": len(pos), "target": 34962}],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5125, "count": 3 * len(mesh.f), "type": "SCALAR"},
-            {"bufferView": 1, "componentType": 5126, "count": len(gl), "type": "VEC3",
-             "min": lo, "max": hi}],
-    }
-    with open(path, "w") as out:
-        json.dump(doc, out, indent=1)
-        out.write("\n")
+    lo, hi = gltf_writer.write_gltf(path, name, mesh.v, mesh.f,
+                                    "vtr scripts/make_c12_receiver_gltf.py")
     print("%s: %d triangles, %d vertices, x %.3f..%.3f y %.3f..%.3f z %.3f..%.3f" % (
         path, len(mesh.f), len(mesh.v), lo[2], hi[2], lo[0], hi[0], lo[1], hi[1]))
 

@@ -8,10 +8,9 @@ the centre body, a 0.26 m coupling 0.30-0.60 m ahead of the ring. glTF is +Y up,
 vtr point (x, y, z) is written as glTF (y, z, x). Run from the repository root:
     python3 scripts/make_ma3_drogue_gltf.py
 """
-import base64
-import json
 import math
-import struct
+
+import gltf_writer
 
 SEGMENTS = 48
 RING_R, RING_W, RING_T = 0.3429, 0.1016, 0.01
@@ -62,33 +61,7 @@ def closed_cylinder(x0, x1, r):
 
 def write_gltf(path, name, mesh):
     vertices, faces = mesh
-    gl = [(y, z, x) for (x, y, z) in vertices]  # vtr (x, y, z) -> glTF (y, z, x)
-    idx = b"".join(struct.pack("<3I", *t) for t in faces)
-    pos = b"".join(struct.pack("<3f", *p) for p in gl)
-    data = idx + pos
-    lo = [min(p[i] for p in gl) for i in range(3)]
-    hi = [max(p[i] for p in gl) for i in range(3)]
-    doc = {
-        "asset": {"version": "2.0", "generator": "vtr scripts/make_ma3_drogue_gltf.py"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0, "name": name}],
-        "meshes": [{"name": name, "primitives": [{"attributes": {"POSITION": 1}, "indices": 0,
-                                                  "mode": 4}]}],
-        "buffers": [{"byteLength": len(data),
-                     "uri": "data:application/octet-stream;base64," +
-                            base64.b64encode(data).decode()}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": len(idx), "target": 34963},
-            {"buffer": 0, "byteOffset": len(idx), "byteLength": len(pos), "target": 34962}],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5125, "count": 3 * len(faces), "type": "SCALAR"},
-            {"bufferView": 1, "componentType": 5126, "count": len(gl), "type": "VEC3",
-             "min": lo, "max": hi}],
-    }
-    with open(path, "w") as out:
-        json.dump(doc, out, indent=1)
-        out.write("\n")
+    gltf_writer.write_gltf(path, name, vertices, faces, "vtr scripts/make_ma3_drogue_gltf.py")
 
 
 if __name__ == "__main__":
