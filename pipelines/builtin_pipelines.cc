@@ -2,6 +2,7 @@
 
 #include "pipelines/ground_test_pipeline.h"
 #include "pipelines/hose_trail_monitor.h"
+#include "pipelines/multicopter_boom_pipeline.h"
 #include "pipelines/probe_drogue_approach.h"
 #include "pipelines/stereo_pose_pipeline.h"
 
@@ -10,6 +11,7 @@ namespace vtr {
 void register_builtin_pipelines(Extensions& extensions) {
   register_drogue_ground_test(extensions);
   register_hose_trail(extensions);
+  register_multicopter_boom(extensions);
   register_probe_drogue_approach(extensions);
   register_stereo_pose(extensions);
 }

@@ -52,6 +52,8 @@ runs=(
   "ground_test_ma3 24"
   "hose_trail_sweep 6"
   "mesh_drop full"
+  "multicopter_boom_day 2"
+  "multicopter_boom_lowlight 2"
   "stereo_c12_contact 2"
   "stereo_pseudo_receiver_eo 2"
   "stereo_pseudo_receiver_ir 2"

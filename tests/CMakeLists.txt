@@ -278,3 +278,14 @@ vtr_test(rotor_wake_test engine/rotor_wake_test.cc LIBS vtr_engine)
 vtr_test(multicopter_downwash_test models/multicopter_downwash_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(multicopter_markers_test models/multicopter_markers_test.cc
          LIBS vtr_test_support vtr_perception opencv_core opencv_imgproc opencv_imgcodecs LABELS render)
+
+# Mirrored tests of the issue 16/17 headers that had none.
+vtr_test(srgb_test engine/render/srgb_test.cc LIBS vtr_sensors)
+vtr_test(receiver_markers_test interfaces/receiver_markers_test.cc LIBS vtr_interfaces)
+vtr_test(multicopter_interface_test interfaces/multicopter_test.cc LIBS vtr_interfaces)
+vtr_test(refuelling_boom_params_test models/refuelling_boom_params_test.cc LIBS vtr_models)
+vtr_test(mesh_texture_test engine/mesh_texture_test.cc LIBS vtr_test_support)
+
+# seed 004's multicopter pair in the loop (issue 17, items 7-9)
+vtr_test(multicopter_boom_pipeline_test pipelines/multicopter_boom_pipeline_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(marker_overlay_test pipelines/marker_overlay_test.cc LIBS vtr_pipelines opencv_core)

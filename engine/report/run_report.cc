@@ -99,7 +99,66 @@ void trajectory_figures(const CsvTable& truth, const std::string& fig_dir, HtmlR
                   "Side view along the line between the entities' start points");
 }
 
+// estimates.csv of the multicopter_boom pipeline: the marker pose error per frame, the receiver
+// relative to the tanker and the formation and boom errors (seed 004).
+void marker_pose_figures(const CsvTable& est, const std::string& fig_dir, HtmlReport& report) {
+  const std::vector<double> t = est.numbers("t_s"), gated = est.numbers("gated");
+  report.heading("Marker pose");
+  if (t.empty()) {
+    report.paragraph("No camera frames in this run.");
+    return;
+  }
+  std::vector<double> gated_t, gated_y;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (gated[i] > 0.5) gated_t.push_back(t[i]), gated_y.push_back(0.0);
+  LinePlot position{"Marker pose position error over time",
+                    "time (s)",
+                    "position error (m)",
+                    {{"|estimated - true| receiver origin (m)", t, est.numbers("position_error_m"),
+                      kColours[0], true}}};
+  LinePlot angle{"Marker pose angle error over time",
+                 "time (s)",
+                 "angle error (deg)",
+                 {{"rotation angle of R_est R_true^T (deg)", t, est.numbers("angle_error_deg"),
+                   kColours[2], true}}};
+  if (!gated_t.empty()) {
+    position.series.push_back({"gated frame", gated_t, gated_y, kColours[1], true});
+    angle.series.push_back({"gated frame", gated_t, gated_y, kColours[1], true});
+  }
+  add_line_figure(report, position, fig_dir, "marker_pose_position_error",
+                  "Binocular LHM pose of the receiver in the left camera against truth, per frame "
+                  "that passed the reprojection gate; " +
+                      std::to_string(gated_t.size()) + " of " + std::to_string(t.size()) +
+                      " frames gated (red, at 0)");
+  add_line_figure(report, angle, fig_dir, "marker_pose_angle_error",
+                  "Attitude error of the same poses (angle of the error rotation)");
+  LinePlot side{
+      "Receiver relative to the tanker, side view",
+      "x (m, tanker frame, forward)",
+      "z (m, tanker frame, up)",
+      {{"truth", est.numbers("true_x_m"), est.numbers("true_z_m"), kColours[0], false},
+       {"vision estimate", est.numbers("est_x_m"), est.numbers("est_z_m"), kColours[1], true}},
+      true,
+      false};
+  add_line_figure(report, side, fig_dir, "receiver_relative_side",
+                  "The receiver's origin in the tanker frame per frame: truth and the estimate "
+                  "sent on (the tanker at 0, 0)");
+  LinePlot errors{
+      "Formation and boom errors over time",
+      "time (s)",
+      "distance (m)",
+      {{"receiver to contact position (m)", t, est.numbers("formation_error_m"), kColours[0],
+        false},
+       {"boom tip to receptacle (m)", t, est.numbers("boom_error_m"), kColours[2], false}}};
+  add_line_figure(report, errors, fig_dir, "formation_boom_errors",
+                  "True formation error at the contact position and boom pointing error, per "
+                  "frame");
+}
+
 void estimate_figures(const CsvTable& est, const std::string& fig_dir, HtmlReport& report) {
+  if (est.has("position_error_m") && est.has("angle_error_deg") && est.has("gated"))
+    return marker_pose_figures(est, fig_dir, report);
+  if (!est.has("valid") || !est.has("true_range_m")) return;  // no drogue columns
   const std::vector<double> t = est.numbers("t_s"), valid = est.numbers("valid"),
                             range = est.numbers("true_range_m");
   report.heading("Perception");
@@ -173,7 +232,7 @@ void hose_figures(const CsvTable& hose, const std::string& fig_dir, HtmlReport& 
                   "Force the hose pulls on the tanker (or on its reel) at the exit");
 }
 
-void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
+void overlay_strip(const std::string& run_dir, int count, bool marker_frames, HtmlReport& report) {
   std::vector<std::string> overlays;
   std::error_code ec;
   if (fs::is_directory(run_dir + "/frames", ec)) {
@@ -184,7 +243,7 @@ void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
     }
   }
   std::sort(overlays.begin(), overlays.end());
-  report.heading("LiDAR frames");
+  report.heading(marker_frames ? "Camera frames" : "LiDAR frames");
   if (overlays.empty()) {
     report.paragraph(
         "No overlay frames in this run: record the sensor (record: true, record_every: K) and "
@@ -198,11 +257,21 @@ void overlay_strip(const std::string& run_dir, int count, HtmlReport& report) {
     chosen.push_back(overlays[i]);
     captions.push_back(fs::path(overlays[i]).filename().string());
   }
-  report.paragraph(
-      "Left: intensity with the fitted circle and its centre in red. Right: the pixels of the "
-      "fit coloured by range, those that passed the threshold but were left out of the fit in "
-      "grey, the circle in white (seed 000 Fig. 14 and 17); " +
-      std::to_string(n) + " of " + std::to_string(overlays.size()) + " recorded frames.");
+  const std::string of_frames =
+      std::to_string(n) + " of " + std::to_string(overlays.size()) + " recorded frames.";
+  if (marker_frames) {
+    report.paragraph(
+        "Left camera: the detected blobs circled, green with the marker index when matched, grey "
+        "otherwise. Right camera: the markers reprojected with the estimated pose, yellow for this "
+        "frame's pose, orange for the last good one sent on by the gate (seed 004 Fig. 4); " +
+        of_frames);
+  } else {
+    report.paragraph(
+        "Left: intensity with the fitted circle and its centre in red. Right: the pixels of the "
+        "fit coloured by range, those that passed the threshold but were left out of the fit in "
+        "grey, the circle in white (seed 000 Fig. 14 and 17); " +
+        of_frames);
+  }
   report.image_strip(chosen, captions);
 }
 
@@ -251,11 +320,15 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
   report.table(facts, false);
   if (fs::exists(run_dir + "/truth.csv"))
     trajectory_figures(read_csv_file(run_dir + "/truth.csv"), fig_dir, report);
-  if (fs::exists(run_dir + "/estimates.csv"))
-    estimate_figures(read_csv_file(run_dir + "/estimates.csv"), fig_dir, report);
+  bool marker_frames = false;
+  if (fs::exists(run_dir + "/estimates.csv")) {
+    const CsvTable est = read_csv_file(run_dir + "/estimates.csv");
+    marker_frames = est.has("gated") && est.has("angle_error_deg");
+    estimate_figures(est, fig_dir, report);
+  }
   if (fs::exists(run_dir + "/hose.csv"))
     hose_figures(read_csv_file(run_dir + "/hose.csv"), fig_dir, report);
-  overlay_strip(run_dir, options.strip_frames, report);
+  overlay_strip(run_dir, options.strip_frames, marker_frames, report);
   const std::string path = run_dir + "/report.html";
   write_file_atomic(path, report.html());
   return path;

@@ -168,7 +168,8 @@ TEST(MulticopterCascade, StepAtAnotherHeadingBehavesTheSame) {
 }
 
 TEST(MulticopterCascade, YawStepConvergesAndHoldsPosition) {
-  for (const auto& [from, to] : {std::pair{0.0, 1.5}, std::pair{-3.0, 3.0}, std::pair{0.5, -2.5}}) {
+  for (const auto& step : {std::pair{0.0, 1.5}, std::pair{-3.0, 3.0}, std::pair{0.5, -2.5}}) {
+    const double from = step.first, to = step.second;  // clang 14 cannot capture bindings
     MulticopterCascade c(MulticopterPhysical{}, MulticopterCascadeParams{});
     Body b;
     b.q = Eigen::AngleAxisd(from, Eigen::Vector3d::UnitZ());

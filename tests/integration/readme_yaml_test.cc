@@ -3,8 +3,9 @@
 // its first and last runs validated; a randomisation file's axes are drawn and validated on the
 // scenario it is written for; a scenario is loaded; a `sensors:` or `pipelines:` fragment is
 // put into the shipped scenario it belongs to (cameras and stereo_pose: the stereo pseudo-receiver
-// scenario; the rest: the LiDAR demo and the ground test) and that is loaded. A block of any other
-// kind fails the test, so a new README example cannot go unchecked.
+// scenario; multicopter_boom: multicopter_boom_day; the rest: the LiDAR demo and the ground test)
+// and that is loaded. A block of any other kind fails the test, so a new README example cannot go
+// unchecked.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -91,9 +92,13 @@ void validate_block(const YamlBlock& block) {
   } else if (root["entities"]) {
     load_scenario_text(block.text, label, kRoot + "/scenarios", {}, test::extensions());
   } else if (root["pipelines"] && root.size() == 1) {
-    // Camera pipelines belong to the stereo scenario, the others to the ground test.
-    const bool stereo = root["pipelines"][0]["type"].as<std::string>("") == "stereo_pose";
-    shipped_with(stereo ? "stereo_pseudo_receiver_eo" : "ground_test_fov30", root, "pipelines");
+    // Camera pipelines belong to the stereo scenario, the multicopter pair to its day scenario,
+    // the others to the ground test.
+    const std::string type = root["pipelines"][0]["type"].as<std::string>("");
+    shipped_with(type == "stereo_pose"        ? "stereo_pseudo_receiver_eo"
+                 : type == "multicopter_boom" ? "multicopter_boom_day"
+                                              : "ground_test_fov30",
+                 root, "pipelines");
   } else if (root["sensors"] && root.size() == 1) {
     const bool camera = root["sensors"][0]["type"].as<std::string>("") == "camera";
     shipped_with(camera ? "stereo_pseudo_receiver_eo" : "flash_lidar_demo", root, "sensors");

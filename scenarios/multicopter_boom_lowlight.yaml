@@ -1,0 +1,66 @@
+name: multicopter_boom_lowlight
+description: >-
+  Seed 004's multicopter platform in poor light: the day scenario at dusk (sun 10 deg up at a
+  third of the irradiance, less sky light), with half the exposure and noisier detectors, and
+  the detector's value bound lowered to match; a steadier crosswind.
+seed: 5
+duration_s: 30
+physics: {dt_s: 0.002}
+world:
+  bounds_m: {min: [-50, -50, -1], max: [50, 50, 50]}
+environment:
+  wind: {velocity_mps: [0.6, 0.4, 0]}
+  lighting: {sun_azimuth_deg: 250, sun_elevation_deg: 10, sun_irradiance_wpm2: 350,
+             ambient_fraction: 0.15}
+materials:
+  grass: {color_rgb: [0.15, 0.25, 0.1]}
+  airframe: {color_rgb: [0.2, 0.2, 0.22]}
+  rotor: {color_rgb: [0.1, 0.1, 0.1]}
+  boom: {color_rgb: [0.6, 0.6, 0.62], specular: 0.2}
+  marker_red: {color_rgb: [0.9, 0.05, 0.05]}
+entities:
+  - name: ground
+    shape: {plane: {}}
+    material: grass
+  - name: tanker
+    model: multicopter
+    pose: {xyz_m: [0, 0, 10]}
+    params: {preset: octocopter, body_material: airframe, rotor_material: rotor}
+  - name: boom
+    model: refuelling_boom
+    params: {mount: {entity: tanker/body, xyz_m: [-0.1, 0, -0.08], rpy_deg: [0, 0, 180]},
+             initial_pitch_deg: 20, damping_modules: true, material: boom}
+  - name: receiver
+    model: multicopter
+    pose: {xyz_m: [-3.6, 0.5, 7.7]}   # behind and below the tanker
+    params: {preset: hexacopter, body_material: airframe, rotor_material: rotor,
+             markers: {material: marker_red}}
+sensors:
+  - name: eo
+    type: camera
+    preset: eo_gt1290c
+    mount: {entity: tanker/body, xyz_m: [-0.06, -0.1, -0.05], rpy_deg: [0, 35, 180]}
+    resolution: [640, 480]
+    fov_deg: 56
+    rate_hz: 10
+    stereo: {baseline_m: 0.2}           # the right camera at body y = +0.1
+    exposure_s: 0.0001
+    f_number: 8
+    noise: {read_sigma_e: 20, full_well_e: 20000, shot_noise: true, prnu: 0.01, dsnu_e: 8,
+            bit_depth: 8}
+    record: true
+    record_every: 20
+pipelines:
+  - name: aar
+    type: multicopter_boom
+    tanker: tanker
+    receiver: receiver
+    boom: boom
+    sensor: eo
+    contact_xyz_m: [-1.5, 0, -1.0]
+    receptacle_xyz_m: [0, 0, 0.08]
+    control_rate_hz: 250
+    hold_from_s: 15
+    contact_radius_m: 0.05
+    tracker: {detector: {value_min: 15, saturation_min: 90}}
+record: {truth_rate_hz: 25, overlay: true}
