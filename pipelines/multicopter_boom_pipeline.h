@@ -32,7 +32,7 @@ struct MulticopterBoomParams {
   std::string boom;      ///< refuelling_boom entity mounted on the tanker
   std::string sensor;    ///< stereo camera mounted on the tanker
   /// Contact position: the receiver's origin in the tanker frame, metres.
-  Eigen::Vector3d contact_xyz_m{-1.5, 0.0, -1.0};
+  Eigen::Vector3d contact_xyz_m{-1.4, 0.0, -1.3};
   /// The receptacle the boom points at, in the receiver's body frame, metres.
   Eigen::Vector3d receptacle_xyz_m{0.0, 0.0, 0.08};
   double control_rate_hz = 250.0;    ///< cascade, field and boom update rate, Hz

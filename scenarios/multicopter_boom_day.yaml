@@ -30,17 +30,19 @@ entities:
   - name: boom
     model: refuelling_boom
     params: {mount: {entity: tanker/body, xyz_m: [-0.1, 0, -0.08], rpy_deg: [0, 0, 180]},
-             initial_pitch_deg: 20, damping_modules: true, material: boom}
+             initial_pitch_deg: 40, initial_extension_m: 1.8, servo_rate_degps: 120,
+             extension_rate_degps: 180,
+             damping_modules: true, material: boom}
   - name: receiver
     model: multicopter
-    pose: {xyz_m: [-3.6, 0.5, 7.7]}   # behind and below the tanker
+    pose: {xyz_m: [-3.2, 0.5, 7.2]}   # behind and below the tanker
     params: {preset: hexacopter, body_material: airframe, rotor_material: rotor,
              markers: {material: marker_red}}
 sensors:
   - name: eo
     type: camera
     preset: eo_gt1290c
-    mount: {entity: tanker/body, xyz_m: [-0.06, -0.1, -0.05], rpy_deg: [0, 35, 180]}
+    mount: {entity: tanker/body, xyz_m: [0.12, -0.1, -0.06], rpy_deg: [0, 40, 180]}
     resolution: [640, 480]
     fov_deg: 56
     rate_hz: 10
@@ -58,9 +60,10 @@ pipelines:
     receiver: receiver
     boom: boom
     sensor: eo
-    contact_xyz_m: [-1.5, 0, -1.0]
+    contact_xyz_m: [-1.4, 0, -1.3]
     receptacle_xyz_m: [0, 0, 0.08]
     control_rate_hz: 250
     hold_from_s: 15
     contact_radius_m: 0.05
+    tracker: {match_gate_px: 12, min_observations: 8}
 record: {truth_rate_hz: 25, overlay: true}

@@ -17,7 +17,7 @@
 namespace vtr {
 namespace {
 
-constexpr double kG = 9.80665, kF = 8.54858e-6, kR = 0.1;
+constexpr double kG = 9.80665, kR = 0.1;
 
 std::string entity(const std::string& name, const std::string& xyz, const std::string& params) {
   return "  - name: " + name + "\n    model: multicopter\n    pose: {xyz_m: " + xyz +

@@ -20,15 +20,32 @@ RunSummary run_day(ScenarioOverrides o, const std::string& tag, std::string* dir
   return test::run_in_temp_dir(load_scenario_file(kDay, o, test::extensions()), tag, dir);
 }
 
-// Measured on seed 4 (README, "Multicopter boom pipeline"): see the numbers in the comments.
+// 12 s of the day scenario, the hold phase from 7 s (seed 4). Measured: formation error mean
+// 0.0136 m, max 0.0219 m; pose error mean 0.57 mm, p95 2.0 mm, max 3.4 mm, angle max 0.11 deg;
+// 5 of 121 frames gated (the first frames, while the tanker settles under its boom); first
+// contact at 2.78 s and in contact through the whole hold phase (boom error mean 0.3 mm); the
+// vehicles' centres at least 1.90 m apart. The bounds leave room for numerical drift and still
+// catch a receiver that misses the contact position by a few centimetres, a pose off by a
+// centimetre or a degree, a boom that does not follow.
 TEST(MulticopterBoom, ClosedLoopHoldsTheContactPositionAndTheBoomMakesContact) {
   ScenarioOverrides o;
-  o.set = {"duration_s=KDURATION", "pipelines.aar.hold_from_s=KHOLD", "sensors.eo.record=false"};
+  o.set = {"duration_s=12", "pipelines.aar.hold_from_s=7", "sensors.eo.record=false"};
   const RunSummary r = run_day(o, "closed-loop");
   ASSERT_EQ(r.outcome, "ok") << r.message;
   const nlohmann::json& m = r.metrics;
   RecordProperty("metrics", m.dump());
-  EXPECT_GT(m["frames"].get<int>(), 0) << m.dump(1);
+  EXPECT_EQ(m["frames"].get<int>(), 121) << m.dump(1);
+  EXPECT_LT(m["formation_error_m_mean"].get<double>(), 0.04) << m.dump(1);
+  EXPECT_LT(m["formation_error_m_max"].get<double>(), 0.06) << m.dump(1);
+  EXPECT_LT(m["position_error_m_p95"].get<double>(), 0.01) << m.dump(1);
+  EXPECT_LT(m["position_error_m_max"].get<double>(), 0.02) << m.dump(1);
+  EXPECT_LT(m["angle_error_deg_max"].get<double>(), 1.0) << m.dump(1);
+  EXPECT_LT(m["gated_fraction"].get<double>(), 0.1) << m.dump(1);
+  EXPECT_TRUE(m["contact"].get<bool>()) << m.dump(1);
+  EXPECT_GT(m["contact_fraction_hold"].get<double>(), 0.95) << m.dump(1);
+  EXPECT_LT(m["boom_error_m_mean"].get<double>(), 0.01) << m.dump(1);
+  // The contact position is 1.91 m from the tanker's centre: never much closer than that.
+  EXPECT_GT(m["min_distance_m"].get<double>(), 1.8) << m.dump(1);
 }
 
 TEST(MulticopterBoom, SameSeedSameEstimates) {
