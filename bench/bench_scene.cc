@@ -128,4 +128,10 @@ int run_benchmarks(int argc, char** argv) {
   return 0;
 }
 
+const std::vector<EoView>& eo_views() {
+  static const std::vector<EoView> views = {{"eo_1280x960_56deg", 1280, 960},
+                                            {"eo_640x480_56deg", 640, 480}};
+  return views;
+}
+
 }  // namespace vtr::bench

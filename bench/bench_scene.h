@@ -45,6 +45,17 @@ struct BenchView {
 /// 32x128/15, 128x128/30 and 128x128/9 LiDAR frames; 640x480 and 1280x960 depth at 60 deg.
 const std::vector<BenchView>& bench_views();
 
+/// One EO camera view of the benchmark: the eo_gt1290c preset's 56 deg horizontal field of view
+/// at the preset's 1280x960 image and at 640x480 (pixels).
+struct EoView {
+  std::string name;  ///< benchmark name part, e.g. "eo_1280x960_56deg"
+  int width;         ///< image columns, pixels
+  int height;        ///< image rows, pixels
+};
+
+/// The EO views camera_bench and mujoco_render_bench both time.
+const std::vector<EoView>& eo_views();
+
 /// Vertical field of view of `view`, degrees (square pixels).
 double vertical_fov_deg(const BenchView& view);
 

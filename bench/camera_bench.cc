@@ -45,6 +45,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using vtr::bench::BenchScene;
+using vtr::bench::eo_views;
+using vtr::bench::EoView;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -72,17 +74,6 @@ fs::path scratch_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-/// One EO view of the benchmark: the size of the preset's image and its 56 deg field of view.
-struct EoView {
-  std::string name;
-  int width, height;
-};
-const std::vector<EoView>& eo_views() {
-  static const std::vector<EoView> views = {{"eo_1280x960_56deg", 1280, 960},
-                                            {"eo_640x480_56deg", 640, 480}};
-  return views;
 }
 
 // The camera as a scenario gives it: preset eo_gt1290c with its defaults (56 deg, antialias 1,

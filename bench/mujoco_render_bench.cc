@@ -28,6 +28,8 @@ namespace {
 
 using vtr::bench::BenchScene;
 using vtr::bench::BenchView;
+using vtr::bench::eo_views;
+using vtr::bench::EoView;
 
 constexpr double kNear = 0.05, kFar = 200.0;  // metres, as bench_pinhole()
 
@@ -244,17 +246,6 @@ void BM_MujocoRangeCheck(benchmark::State& state) {
 
 // vtr's eo_gt1290c pair: 56 deg horizontal, 0.5 m baseline, near 0.1 m, far 5000 m.
 constexpr double kEoFovDeg = 56, kEoBaselineM = 0.5, kEoNear = 0.1, kEoFar = 5000;
-
-// One EO view of the benchmark (as bench/camera_bench.cc's).
-struct EoView {
-  std::string name;
-  int width, height;
-};
-const std::vector<EoView>& eo_views() {
-  static const std::vector<EoView> views = {{"eo_1280x960_56deg", 1280, 960},
-                                            {"eo_640x480_56deg", 640, 480}};
-  return views;
-}
 
 double eo_fovy_deg(int width, int height) {
   const BenchView v{"", width, height, kEoFovDeg, false};
