@@ -43,6 +43,7 @@ if(VTR_BUILD_TESTS)
   set_tests_properties(bench_smoke PROPERTIES
     ENVIRONMENT "VTR_BUILD_DIR=${PROJECT_BINARY_DIR}"
     LABELS "bench;render"
+    COST 500
     PASS_REGULAR_EXPRESSION "Targets \\(issues 7, 14 and 16\\)"
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|is not built"
     TIMEOUT 600)

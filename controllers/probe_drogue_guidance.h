@@ -91,7 +91,7 @@ struct ProbeDrogueGuidanceParams {
   double closure_speed_mps = 1.2;       ///< closure rate relative to the drogue, m/s
   double approach_speed_mps = 3.0;      ///< along-track speed limit before closure, m/s
   double along_gain_per_s = 0.5;        ///< along-track position gain, 1/s
-  double push_in_s = 1.5;               ///< keep closing this long after contact, seconds
+  double push_in_s = 3.0;               ///< keep closing this long after contact, seconds
   // The drogue estimator (Kalman filter).
   double drogue_period_s = 4.0;          ///< drogue pendulum period of the motion model, s
   double drogue_damping_ratio = 0.09;    ///< drogue pendulum damping ratio of the model, 1

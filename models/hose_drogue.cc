@@ -68,6 +68,30 @@ void visit_params(ParamVisitor& v, HoseDrogueParams& p) {
   v.number("reel_tension_n", p.reel_tension_n, "N", "take-up force (RflySimAAR initial tension)")
       .above(0);
   v.number("reel_travel_m", p.reel_travel_m, "m", "how far the reel can take the hose in").above(0);
+  v.group("coupling", "the reception coupling's latches (models/drogue_coupling_latch.h)", [&] {
+    v.flag("latch", p.coupling.latch,
+           "a probe meeting the centre body's face inside the capture radius is held there");
+    v.number("release_force_n", p.coupling.release_force_n, "N",
+             "pull-out load that frees the probe (an assumption: about 1000 lbf)")
+        .above(0);
+    v.number("stiffness_npm", p.coupling.stiffness_npm, "N/m",
+             "stiffness of the latched coupling (a spring-damper between the contact points)")
+        .within(1e3, 1e7);
+    v.number("damping_nspm", p.coupling.damping_nspm, "N s/m", "damping of the latched coupling")
+        .within(0, 1e5);
+    // The coupling's force is explicit: it must be resolved by the Bullet substep h on the
+    // drogue's mass m (k h^2 / m <= 0.25, i.e. omega h <= 0.5; c h / m <= 0.5).
+    if (v.parsing() && v.scenario() != nullptr) {
+      const PhysicsSpec& physics = v.scenario()->physics;
+      const double h = physics.dt_s / std::max(physics.substeps, 1);
+      v.require(p.coupling.stiffness_npm * h * h / p.drogue_mass_kg <= 0.25, "stiffness_npm",
+                "is too stiff for the physics step: needs stiffness * h^2 / drogue_mass_kg <= 0.25 "
+                "(h = dt_s / substeps); use more substeps or a softer coupling");
+      v.require(p.coupling.damping_nspm * h / p.drogue_mass_kg <= 0.5, "damping_nspm",
+                "is too high for the physics step: needs damping * h / drogue_mass_kg <= 0.5 "
+                "(h = dt_s / substeps); use more substeps or less damping");
+    }
+  });
   v.material("hose_material", p.hose_material, "what the LiDAR sees of the hose");
   v.material("ring_material", p.ring_material, "the canopy ring band");
   v.material("canopy_material", p.canopy_material, "the canopy fabric");
@@ -308,6 +332,13 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   world.bullet_body(port->drogue_body)->setActivationState(DISABLE_DEACTIVATION);
 
   world.add_substep_callback(HoseAerodynamics(p, port, air));
+  DrogueCouplingParams coupling = p.coupling;
+  coupling.face_x_m = body_length;
+  coupling.capture_radius_m = capture_radius;
+  auto coupling_state = std::make_shared<DrogueCouplingState>();
+  auto latch = std::make_shared<DrogueCouplingLatch>(coupling, port->drogue_body, coupling_state);
+  world.add_substep_callback([latch](World& w, double t_s, double h_s) { (*latch)(w, t_s, h_s); });
+  world.set_port(entity.name + "/coupling", coupling_state);
   world.set_port(entity.name + "/hose", port);
   const double r_out = p.drogue_diameter_m / 2;
   world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/extensions.h"
+#include "models/drogue_coupling_latch.h"
 #include "models/hose_static_trail.h"
 
 class btJointFeedback;
@@ -40,12 +41,15 @@ struct HoseDrogueParams {
   /// reel_tension_n. In trail the hose tension holds it against its stop; when the probe pushes
   /// the drogue and the tension falls, the reel takes up the slack.
   bool reel_take_up = false;
-  double reel_mass_kg = 68.0;               ///< equivalent mass of the drum, kg (RflySimAAR)
-  double reel_tension_n = 1610.0;           ///< take-up force, newtons (RflySimAAR initial tension)
-  double reel_travel_m = 5.0;               ///< how far the reel can take the hose in, metres
-  std::string hose_material = "default";    ///< what the LiDAR sees of the hose
-  std::string ring_material = "default";    ///< the canopy ring band
-  std::string canopy_material = "default";  ///< the canopy fabric
+  double reel_mass_kg = 68.0;      ///< equivalent mass of the drum, kg (RflySimAAR)
+  double reel_tension_n = 1610.0;  ///< take-up force, newtons (RflySimAAR initial tension)
+  double reel_travel_m = 5.0;      ///< how far the reel can take the hose in, metres
+  /// The reception coupling's latches (models/drogue_coupling_latch.h); the face and radius are
+  /// set from the drogue's geometry.
+  DrogueCouplingParams coupling;
+  std::string hose_material = "default";         ///< what the LiDAR sees of the hose
+  std::string ring_material = "default";         ///< the canopy ring band
+  std::string canopy_material = "default";       ///< the canopy fabric
   std::string centre_body_material = "default";  ///< the centre body (coupling)
 };
 
@@ -74,9 +78,10 @@ struct HoseDroguePort {
   double reel_tension_n = 0.0;                           ///< take-up force on the carriage, newtons
 };
 
-/// The registry entry. Parts: ENTITY/link_00 .. link_NN (dynamic cylinders, no collisions),
-/// ENTITY/drogue (dynamic: the centre body, which collides with a probe), ENTITY/canopy_ring and
-/// ENTITY/canopy (attached to the drogue, seen only).
+/// The registry entry. Ports: "ENTITY" (DrogueTarget), "ENTITY/hose" (HoseDroguePort) and
+/// "ENTITY/coupling" (DrogueCouplingState). Parts: ENTITY/link_00 .. link_NN (dynamic cylinders, no
+/// collisions), ENTITY/drogue (dynamic: the centre body, which collides with a probe),
+/// ENTITY/canopy_ring and ENTITY/canopy (attached to the drogue, seen only).
 ModelType hose_drogue_model_type();
 
 }  // namespace vtr

@@ -93,11 +93,16 @@ double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
-double p95_of(std::vector<double> v) {
+double percentile_of(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1;
-  return v[std::min(k, v.size() - 1)];
+  const double rank = std::ceil(q * static_cast<double>(v.size()));
+  const std::size_t k = std::min(static_cast<std::size_t>(std::max(rank, 1.0)) - 1, v.size() - 1);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+double p95_of(std::vector<double> v) {
+  return percentile_of(std::move(v), 0.95);
 }
 
 nlohmann::json number_or_null(const std::optional<double>& v) {

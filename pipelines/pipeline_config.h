@@ -27,6 +27,9 @@ double drogue_outer_diameter_m(const EntitySpec& drogue);
 
 /// Mean of a sample; 0 for an empty one.
 double mean_of(const std::vector<double>& values);
+/// The q-quantile (0 < q <= 1; nearest rank: the ceil(q n)-th smallest) of a sample; 0 for an
+/// empty one.
+double percentile_of(std::vector<double> values, double q);
 /// 95th percentile (nearest rank) of a sample; 0 for an empty one.
 double p95_of(std::vector<double> values);
 /// The value as JSON, or null when unset.

@@ -27,14 +27,12 @@ struct ApproachParams {
   std::string sensor, receiver, drogue;
   DrogueCentreParams perception;
   ProbeDrogueGuidanceParams guidance;
-  // The hold stage in the air: 0.1 m past the canopy plane (inside the drogue's mouth). Once the
-  // probe meets the drogue it pushes it ahead, so its depth in the drogue stops growing within
-  // ~0.2 m. The paper's Hold, 10 ft ahead of the average drogue location (seed 000 Sec. 3.5), would
-  // be 10 ft of travel with the drogue kept on the probe (`hold_depth_from: crossing_point`), but
-  // vtr's drogue has no coupling latch: pushed, it slides off the probe (calm air: out of R_c
-  // after 0.54 m of travel), so that judge would call every contact a miss.
-  CatchCriteriaParams catch_criteria{0.3429 - 0.1016, 0.6096, 0.1, HoldDepthFrom::kDroguePlane};
-  double end_after_contact_s = 2.0;
+  // The hold stage in the air, as seed 000 Sec. 3.5 has it: the Hold is 10 ft ahead of the
+  // average drogue location, and the latched drogue (models/drogue_coupling_latch.h) goes with
+  // the probe, so the depth is the probe's travel along the drogue axis from where it crossed the
+  // plane. The guidance pushes in for 3 s at 1.2 m/s (3.6 m).
+  CatchCriteriaParams catch_criteria{0.3429 - 0.1016, 0.6096, 3.048, HoldDepthFrom::kCrossingPoint};
+  double end_after_contact_s = 4.0;
 };
 
 void visit_guidance(ParamVisitor& v, ProbeDrogueGuidanceParams& g) {
@@ -142,7 +140,8 @@ class ProbeDrogueApproach final : public SimPipeline {
     receiver_ = world.port<ReceiverAircraftPort>(p_.receiver);
     drogue_ = world.port<DrogueTarget>(p_.drogue);
     hose_ = world.port<HoseDroguePort>(p_.drogue + "/hose");
-    if (frame_ == nullptr || !receiver_ || !drogue_ || !hose_)
+    coupling_ = world.port<DrogueCouplingState>(p_.drogue + "/coupling");
+    if (frame_ == nullptr || !receiver_ || !drogue_ || !hose_ || !coupling_)
       throw RunFailure("pipeline '" + name_ + "': sensor, receiver or drogue port missing");
     overlay_ = overlay_ && lidar_->recording();
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
@@ -165,6 +164,7 @@ class ProbeDrogueApproach final : public SimPipeline {
     if (!crossed && judge_.crossing_s() && world.step_index() > 0)
       closure_rate_mps_ = (previous_along - judge_.along_m()) / world.dt_s();
     monitor_.sample(world);
+    if (coupling_->latched_body) coupling_loads_n_.push_back(coupling_->load_n);
     if (lidar_->frame_count() != frames_seen_) {
       frames_seen_ = lidar_->frame_count();
       on_frame(world, *frame_, X_WR, tip_W);
@@ -175,7 +175,7 @@ class ProbeDrogueApproach final : public SimPipeline {
 
   bool finished() const override { return finished_; }
 
-  nlohmann::json finish(const World&) override {
+  nlohmann::json finish(const World& world) override {
     estimates_->commit();
     monitor_.commit();
     nlohmann::json m = monitor_.metrics();
@@ -191,6 +191,13 @@ class ProbeDrogueApproach final : public SimPipeline {
     m["hold_progress_m"] = judge_.hold_progress_m();
     m["left_hold_zone"] = judge_.left_hold_zone();
     m["time_to_hold_s"] = number_or_null(judge_.hold_reached_s());
+    // The reception coupling: latched time and the load through it (every step while latched).
+    m["coupling_latches"] = coupling_->latches;
+    m["coupling_releases"] = coupling_->releases;
+    m["coupling_latched_s"] = static_cast<double>(coupling_loads_n_.size()) * world.dt_s();
+    m["coupling_load_median_n"] = percentile_of(coupling_loads_n_, 0.5);
+    m["coupling_load_p95_n"] = p95_of(coupling_loads_n_);
+    m["coupling_load_max_n"] = percentile_of(coupling_loads_n_, 1.0);
     log_.write_metrics(m);
     m["final_phase"] = refuelling_phase_name(guidance_.phase());
     return m;
@@ -256,6 +263,8 @@ class ProbeDrogueApproach final : public SimPipeline {
   std::shared_ptr<ReceiverAircraftPort> receiver_;
   std::shared_ptr<DrogueTarget> drogue_;
   std::shared_ptr<HoseDroguePort> hose_;
+  std::shared_ptr<DrogueCouplingState> coupling_;
+  std::vector<double> coupling_loads_n_;  // load through the latched coupling each step, N
   std::unique_ptr<StreamedFile> estimates_;
   std::uint64_t frames_seen_ = 0;
   bool finished_ = false;

@@ -63,7 +63,8 @@ set(vtr_release_only_cli_test
 # vtr_tests_unit, vtr_tests_integration), built as a unity build of VTR_TEST_UNITY_BATCH files per
 # translation unit. That halves the compile time of the test code (GoogleTest's, Eigen's and the
 # project headers' instantiations are done once per batch instead of once per file) and replaces
-# ~150 links by a handful; ctest still runs every GoogleTest case in a process of its own. A file
+# ~150 links by a handful. ctest runs each integration case in a process of its own and the other
+# programs' cases one process per GoogleTest suite (tests/gtest_suites.cmake). A file
 # in a batch must therefore keep its helpers in an anonymous namespace under names no other file
 # of its program uses differently (a clash is a compile error). NAME names the file's release-only
 # list (vtr_release_only_NAME) and nothing else. VTR_TEST_UNITY=OFF compiles each file alone.
@@ -116,26 +117,48 @@ function(vtr_finish_tests)
     endif()
     # Labels are set after discovery by a file of ours: a list of labels (integration;render) does
     # not survive gtest_discover_tests' PROPERTIES. The release-only tests get that label too.
+    # COST: on a clean build ctest starts the costliest tests first; an integration case (seconds)
+    # costs 20, a unit suite its case count (tests/gtest_suites.cmake).
     set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${program}_labels.cmake)
-    if(NOT release_only)
+    list(JOIN release_only ":" filter)
+    if(NOT "integration" IN_LIST label)
+      # Short cases: one ctest test per GoogleTest suite (tests/gtest_suites.cmake).
+      set(suites_file ${CMAKE_CURRENT_BINARY_DIR}/${program}_suites.cmake)
+      list(JOIN label ":" label_arg)
+      add_custom_command(OUTPUT ${suites_file}
+        COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${program}> -D OUT=${suites_file}
+                -D LABELS=${label_arg} -D "RELEASE_ONLY=${filter}"
+                -D WORKDIR=${CMAKE_CURRENT_BINARY_DIR}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake
+        DEPENDS ${program} ${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake
+        COMMENT "Listing the GoogleTest suites of ${program}"
+        VERBATIM)
+      add_custom_target(${program}_suites ALL DEPENDS ${suites_file})
+      file(WRITE ${labels_file}
+           "if(EXISTS \"${suites_file}\")\n"
+           "  include(\"${suites_file}\")\n"
+           "else()\n"
+           "  add_test(${program}_NOT_BUILT ${program}_NOT_BUILT)\n"
+           "endif()\n")
+    elseif(NOT release_only)
+      # Integration cases run for seconds each: one ctest test per case, spread over the cores.
       gtest_discover_tests(${program} TEST_LIST ${program}_tests DISCOVERY_TIMEOUT 60)
       file(WRITE ${labels_file}
            "if(${program}_tests)\n"
-           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\")\n"
+           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20)\n"
            "endif()\n")
     else()
-      list(JOIN release_only ":" filter)
       gtest_discover_tests(${program} TEST_FILTER "-${filter}" TEST_LIST ${program}_tests
                            DISCOVERY_TIMEOUT 60)
       gtest_discover_tests(${program} TEST_FILTER "${filter}" TEST_LIST ${program}_release_only
                            DISCOVERY_TIMEOUT 60)
       file(WRITE ${labels_file}
            "if(${program}_tests)\n"
-           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\")\n"
+           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20)\n"
            "endif()\n"
            "if(${program}_release_only)\n"
            "  set_tests_properties(\${${program}_release_only}\n"
-           "                       PROPERTIES LABELS \"${label};release-only\")\n"
+           "                       PROPERTIES LABELS \"${label};release-only\" COST 20)\n"
            "endif()\n")
     endif()
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
@@ -238,7 +261,8 @@ if(NOT VTR_SANITIZE)
   add_test(NAME golden_outputs
            COMMAND ${CMAKE_COMMAND} -E env PNG_PIXELS=$<TARGET_FILE:png_pixels>
                    ${PROJECT_SOURCE_DIR}/scripts/golden_hashes.sh check $<TARGET_FILE:vtr>)
-  set_tests_properties(golden_outputs PROPERTIES LABELS integration TIMEOUT 900)
+  # COST: the longest test (84 s in release), started first on a clean build.
+  set_tests_properties(golden_outputs PROPERTIES LABELS integration TIMEOUT 900 COST 1000)
 endif()
 
 # Mirrored header tests (issue 14).
@@ -383,3 +407,5 @@ vtr_test(multicopter_link_test pipelines/multicopter_link_test.cc LIBS vtr_pipel
 vtr_test(wing_wake_test engine/wing_wake_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(bow_wave_test engine/bow_wave_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(circle_fit_render_test sensors/circle_fit_render_test.cc LIBS vtr_sensors vtr_perception LABELS render)
+vtr_test(drogue_coupling_latch_test models/drogue_coupling_latch_test.cc LIBS vtr_models LABELS physics)
+vtr_test(pipeline_config_test pipelines/pipeline_config_test.cc LIBS vtr_pipelines)
