@@ -4,7 +4,38 @@
 function(vtr_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  set_property(GLOBAL APPEND PROPERTY vtr_libraries ${name})
 endfunction()
+
+# Precompiled headers for the libraries (VTR_LIBRARY_PCH=OFF: none), given once every folder has
+# been read: cmake/pch/simulation_pch.h (the standard library, Eigen, Bullet, yaml-cpp and json) for
+# a library that links Bullet, eigen_pch.h for one that links Eigen, std_pch.h otherwise. The
+# headers cost 1.1-2.7 CPU-s each per file at -O2 (json 2.7, Eigen/Geometry 2.1, yaml 1.5, Bullet
+# 1.1), once per library instead. GCC 12 loses the system-header mark of precompiled libstdc++
+# code and then reports its known false -Warray-bounds / -Wstringop-overflow on std::string's
+# operator+ (GCC bug 105651) in our files: those two are off for GCC with the PCH (clang keeps its
+# -Warray-bounds). -Winvalid-pch with -Werror makes an unusable PCH an error, not a slow build.
+option(VTR_LIBRARY_PCH "Precompile the common headers of each vtr library" ON)
+function(vtr_precompile_libraries)
+  if(NOT VTR_LIBRARY_PCH)
+    return()
+  endif()
+  get_property(libraries GLOBAL PROPERTY vtr_libraries)
+  foreach(library ${libraries})
+    _vtr_collect_links(${library} links)
+    if("PkgConfig::BULLET" IN_LIST links)
+      set(header simulation_pch.h)
+    elseif("Eigen3::Eigen" IN_LIST links)
+      set(header eigen_pch.h)
+    else()
+      set(header std_pch.h)
+    endif()
+    target_precompile_headers(${library} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/${header})
+    target_compile_options(${library} PRIVATE -Winvalid-pch
+      $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
+  endforeach()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL vtr_precompile_libraries)
 
 # Collects every target reachable through LINK_LIBRARIES / INTERFACE_LINK_LIBRARIES of `target`.
 function(_vtr_collect_links target out_var)

@@ -2,8 +2,11 @@
 
 #include <open3d/geometry/KDTreeSearchParam.h>
 #include <open3d/geometry/PointCloud.h>
+#include <open3d/pipelines/registration/FastGlobalRegistration.h>
+#include <open3d/pipelines/registration/Feature.h>
 #include <open3d/pipelines/registration/Registration.h>
 #include <open3d/pipelines/registration/TransformationEstimation.h>
+#include <open3d/utility/Random.h>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -90,6 +93,60 @@ IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& refer
   result.rms_m = icp.inlier_rmse_;
   result.fitness = icp.fitness_;
   result.correspondences = icp.correspondence_set_.size();
+  return result;
+}
+
+FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
+                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params) {
+  if (!(params.normal_radius_m > 0.0) || !(params.feature_radius_m > 0.0) ||
+      !(params.division_factor > 1.0) || !(params.max_correspondence > 0.0) ||
+      !(params.tuple_scale > 0.0 && params.tuple_scale < 1.0) || params.max_neighbours < 3 ||
+      params.iteration_number < 1 || params.tuple_max_count < 1) {
+    throw std::invalid_argument(
+        "register_fgr: radii and max_correspondence must be > 0, division_factor > 1, "
+        "tuple_scale in (0, 1), max_neighbours >= 3, iteration_number and tuple_max_count >= 1");
+  }
+  FgrResult result;
+  if (reference_R.size() < 3 || sensed_S.size() < 3) return result;
+  namespace reg = open3d::pipelines::registration;
+  open3d::geometry::PointCloud source, target;
+  source.points_ = reference_R;
+  target.points_ = sensed_S;
+  reg::FastGlobalRegistrationOption option(params.division_factor, params.use_absolute_scale, true,
+                                           params.max_correspondence, params.iteration_number,
+                                           params.tuple_scale, params.tuple_max_count, true);
+  reg::RegistrationResult fgr;
+  {
+    const SingleThreadOpenMp one_thread;
+    const open3d::geometry::KDTreeSearchParamHybrid normals(params.normal_radius_m,
+                                                            params.max_neighbours);
+    const open3d::geometry::KDTreeSearchParamHybrid features(params.feature_radius_m,
+                                                             params.max_neighbours);
+    source.EstimateNormals(normals);
+    target.EstimateNormals(normals);
+    const auto source_features = reg::ComputeFPFHFeature(source, features);
+    const auto target_features = reg::ComputeFPFHFeature(target, features);
+    open3d::utility::random::Seed(static_cast<int>(params.seed & 0x7fffffff));
+    fgr = reg::FastGlobalRegistrationBasedOnFeatureMatching(source, target, *source_features,
+                                                            *target_features, option);
+  }
+  result.X_SR = Eigen::Isometry3d(fgr.transformation_);
+  result.rms_m = fgr.inlier_rmse_;
+  result.fitness = fgr.fitness_;
+  result.correspondences = fgr.correspondence_set_.size();
+  // Open3D gives up below 10 tuple-tested correspondences and returns the translation between
+  // the clouds' centroids with no rotation at all: that exact transform marks it (a result that
+  // happens to be exactly it is reported as no registration too). The result must also hold
+  // min_correspondences inliers.
+  Eigen::Vector3d mean_R = Eigen::Vector3d::Zero(), mean_S = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : reference_R) mean_R += p;
+  for (const Eigen::Vector3d& p : sensed_S) mean_S += p;
+  mean_R /= static_cast<double>(reference_R.size());
+  mean_S /= static_cast<double>(sensed_S.size());
+  const bool gave_up = fgr.transformation_.block<3, 3>(0, 0) == Eigen::Matrix3d::Identity() &&
+                       (fgr.transformation_.block<3, 1>(0, 3) - (mean_S - mean_R)).norm() <=
+                           1e-9 * (1.0 + mean_S.norm() + mean_R.norm());
+  result.registered = !gave_up && result.correspondences >= params.min_correspondences;
   return result;
 }
 

@@ -1,7 +1,8 @@
 // Registration of a reference model to a sensed point cloud (seed 003 Sec. 2.7 and Sec. 3: ICP
 // "matching the reference point cloud to the sensed point cloud"; the pose of the reference model
-// is the pose estimate), with Open3D's ICP, and deterministic area-weighted sampling of a mesh
-// surface to build the reference cloud.
+// is the pose estimate), with Open3D's ICP and its Fast Global Registration on FPFH features
+// (seed 002 Sec. 2.3.4.3 and 3.6), and deterministic area-weighted sampling of a mesh surface to
+// build the reference cloud.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,6 +44,43 @@ IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& refer
                                        const std::vector<Eigen::Vector3d>& sensed_S,
                                        const Eigen::Isometry3d& X_SR_initial,
                                        const IcpParams& params);
+
+/// Fast Global Registration settings (seed 002 Sec. 3.6: the FGR authors' defaults, which the seed
+/// used, and the voxel : normal radius : feature radius ratio 1 : 2 : 5 at a 0.2 m voxel).
+struct FgrParams {
+  double normal_radius_m = 0.4;       ///< neighbourhood radius of the normals FPFH needs, metres
+  double feature_radius_m = 1.0;      ///< FPFH feature radius, metres
+  int max_neighbours = 100;           ///< neighbours at most per normal / feature search
+  double division_factor = 1.4;       ///< graduated non-convexity: mu divided by this (div_factor)
+  bool use_absolute_scale = false;    ///< false: distances relative to the clouds' size
+  double max_correspondence = 0.025;  ///< max_corr_dist (relative unless use_absolute_scale);
+                                      ///< also, in metres, the inlier distance of the result
+  int iteration_number = 64;          ///< optimisation iterations
+  double tuple_scale = 0.95;          ///< tuple test: edge-length similarity
+  int tuple_max_count = 1000;         ///< tuple test: tuples at most
+  /// Fewer tuple-tested correspondences than this and Open3D does not optimise (it returns the
+  /// clouds' centroid offset): vtr reports that as "no registration". Open3D's own limit is 10.
+  std::size_t min_correspondences = 10;
+  std::uint64_t seed = 1;  ///< Open3D's random generator (the tuple test draws triples)
+};
+
+/// Outcome of one Fast Global Registration.
+struct FgrResult {
+  bool registered = false;  ///< false: too few feature correspondences survived the tuple test
+  Eigen::Isometry3d X_SR = Eigen::Isometry3d::Identity();  ///< as IcpResult::X_SR
+  double rms_m = 0.0;    ///< RMS of the result's inlier pairs (within max_correspondence m)
+  double fitness = 0.0;  ///< inlier pairs / reference points, 0..1
+  std::size_t correspondences = 0;  ///< reference points with a sensed point within
+                                    ///< max_correspondence metres after the transform
+};
+
+/// Seed 002 Sec. 2.3.4.3: FPFH features on both clouds (normals within normal_radius_m, features
+/// within feature_radius_m), then Open3D's Fast Global Registration of the reference (frame R)
+/// onto the sensed cloud (frame S). No initial pose: FGR is global. Deterministic (one OpenMP
+/// thread, Open3D's generator seeded with `seed`). Fewer than 3 points in either cloud: not
+/// registered. Throws std::invalid_argument on non-positive radii, factors or counts.
+FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
+                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params);
 
 /// `count` points drawn uniformly over the surface of a triangle mesh (metres, the vertices'
 /// frame): a triangle is chosen with probability proportional to its area, then a point

@@ -28,7 +28,7 @@ endif()
 # tests, named here, still run under the sanitizers. A test that is the only sanitizer run of some
 # code stays out of these lists. vtr_release_only_PROGRAM: GoogleTest names in program PROGRAM.
 set(vtr_release_only_determinism_test
-    # GroundTest.Fov30CapturesForSeveralSeeds, Cli.RunPrintsTheRunDirectoryAndWritesIt
+    # GroundTest.Fov30CentreErrorsAreSmall, Cli.RunPrintsTheRunDirectoryAndWritesIt
     Determinism.DefaultScenarioTwice
     # NoSourceTree.* runs airborne_probe_drogue_{light,moderate}; Airborne.*, AirMass.*, Dryden*
     Determinism.AirborneModerateTurbulenceTwice)
@@ -49,12 +49,24 @@ set(vtr_release_only_sweep_test
     # --shard and collect: Sweep.ShardsCollectedGiveTheUnshardedResult
     Sweep.SlurmArrayScriptRunsItsShardIntoTheSharedDirectory)
 set(vtr_release_only_ground_test_test
+    # GroundTest.Fov30CentreErrorsAreSmall: the same scenario and pipeline, one seed
+    GroundTest.Fov30CapturesForSeveralSeeds
     # GroundTest.Ma3DrogueMeshIsCapturedToo runs the MA-3 scene, CircleFit.* every fit method
     GroundTest.Fig8InTheRenderedGroundTestMa3CouplingUpsetsLmAndKarimakiNotTaubin
     # GroundTest.Fov9HardSeedsCaptureWithTheCloseRangeEdgeFit: the same pipeline, the fit on
     GroundTest.Fov9WithoutTheEdgeFitMissesSeed19
+    # GroundTest.Fov9SeesOnlyTheTapeLosesPartOfTheRingAndStillCaptures (its ring clipped at close
+    # range) and DrogueCentre's clipped-ring cases run the edge fit under the sanitizers
+    GroundTest.Fov9HardSeedsCaptureWithTheCloseRangeEdgeFit
     # GroundTest.Fov30CentreErrorIsLateralPixelsPlusTheTwoRingRangeOffset: the same pipeline
     GroundTest.Fov30RingsInOnePlaneLeaveOnlyTheFaceAndSlantOffsets)
+set(vtr_release_only_dryden_turbulence_test
+    # DrydenGust.SameSeedSameGustsOtherSeedOtherGusts and the airborne tests step the same filter
+    # under the sanitizers; these are its 20480 s statistical runs (66 s under ASan)
+    TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/0
+    TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/1
+    TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/2
+    TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/3)
 set(vtr_release_only_cli_test
     Cli.SigintEndsTheRunAsInterruptedWithCompleteFiles)  # Cli.SighupEndsARunLikeSigterm
 
@@ -409,3 +421,6 @@ vtr_test(bow_wave_test engine/bow_wave_test.cc LIBS vtr_test_support LABELS phys
 vtr_test(circle_fit_render_test sensors/circle_fit_render_test.cc LIBS vtr_sensors vtr_perception LABELS render)
 vtr_test(drogue_coupling_latch_test models/drogue_coupling_latch_test.cc LIBS vtr_models LABELS physics)
 vtr_test(pipeline_config_test pipelines/pipeline_config_test.cc LIBS vtr_pipelines)
+vtr_test(registration_mse_test perception/registration_mse_test.cc LIBS vtr_perception)
+vtr_test(cloud_filters_test perception/cloud_filters_test.cc LIBS vtr_perception)
+vtr_test(range_median_filter_test perception/range_median_filter_test.cc LIBS vtr_perception)

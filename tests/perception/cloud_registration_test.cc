@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -169,6 +170,61 @@ TEST(CloudRegistration, RejectsBadParameters) {
   p.max_iterations = -1;
   EXPECT_THROW(register_reference_to_sensed(cloud, cloud, Eigen::Isometry3d::Identity(), p),
                std::invalid_argument);
+}
+
+// Seed 002 Sec. 2.3.4.3: FGR on FPFH features, with no initial pose at all, recovers the pose of
+// a dense cloud (the same 4000 samples moved by the true pose): within 1 mm and 0.1 deg. The
+// L-shape is 2 m across: voxel-scale radii 0.1 m (normals) and 0.25 m (features), 1 : 2 : 5 at a
+// 0.05 m voxel.
+FgrParams dense_fgr_params() {
+  FgrParams p;
+  p.normal_radius_m = 0.1;
+  p.feature_radius_m = 0.25;
+  return p;
+}
+
+TEST(CloudRegistration, FastGlobalRegistrationRecoversAKnownPoseWithoutAnInitialGuess) {
+  const Mesh m = l_shape();
+  const auto reference_R = sample_mesh_surface(m.vertices, m.triangles, 4000, 1);
+  const auto sensed_S = transformed(true_X_SR(), reference_R);
+  const FgrResult r = register_fgr(reference_R, sensed_S, dense_fgr_params());
+  const double dt = translation_error_m(r.X_SR, true_X_SR());
+  const double dr = rotation_error_deg(r.X_SR, true_X_SR());
+  std::printf("FGR, same samples: %.3g m, %.3g deg, rms %.3g m, fitness %.3f\n", dt, dr, r.rms_m,
+              r.fitness);
+  EXPECT_TRUE(r.registered);
+  EXPECT_LT(dt, 1e-3);
+  EXPECT_LT(dr, 0.1);
+  EXPECT_GT(r.fitness, 0.99);
+  // Deterministic: the same inputs give the same bits.
+  const FgrResult again = register_fgr(reference_R, sensed_S, dense_fgr_params());
+  EXPECT_EQ(std::memcmp(r.X_SR.matrix().data(), again.X_SR.matrix().data(), 16 * sizeof(double)),
+            0);
+}
+
+// Seed 002 Sec. 4.3: "given a LiDAR with such a small resolution, FGR continually fails to find
+// the requisite number of correspondences". 60 returns with 0.2 m noise (a 32 x 128 frame's
+// share of a receiver at 30 m) against the model: no registration, and vtr says so.
+TEST(CloudRegistration, FastGlobalRegistrationOfASparseNoisyCloudReportsNoRegistration) {
+  const Mesh m = l_shape();
+  const auto reference_R = sample_mesh_surface(m.vertices, m.triangles, 4000, 1);
+  auto sensed_S = transformed(true_X_SR(), sample_mesh_surface(m.vertices, m.triangles, 60, 5));
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  for (Eigen::Vector3d& p : sensed_S) p += Eigen::Vector3d(noise(gen), noise(gen), noise(gen));
+  const FgrResult r = register_fgr(reference_R, sensed_S, FgrParams{});
+  std::printf("FGR, 60 noisy points: registered %d, %zu inliers\n", r.registered,
+              r.correspondences);
+  EXPECT_FALSE(r.registered);
+  // Open3D gave up: no rotation at all (the centroid offset only).
+  EXPECT_TRUE(r.X_SR.linear() == Eigen::Matrix3d::Identity());
+  // Too few points to try: not registered, the identity returned.
+  const FgrResult two = register_fgr(reference_R, {sensed_S[0], sensed_S[1]}, FgrParams{});
+  EXPECT_FALSE(two.registered);
+  EXPECT_TRUE(two.X_SR.isApprox(Eigen::Isometry3d::Identity(), 0.0));
+  FgrParams bad;
+  bad.division_factor = 1.0;
+  EXPECT_THROW(register_fgr(reference_R, sensed_S, bad), std::invalid_argument);
 }
 
 TEST(SampleMeshSurface, DeterministicForASeed) {
