@@ -2,7 +2,6 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "engine/bullet_convert.h"
@@ -15,12 +14,12 @@ DrogueCouplingLatch::DrogueCouplingLatch(const DrogueCouplingParams& params,
                                          std::shared_ptr<DrogueCouplingState> state)
     : p_(params), drogue_body_(drogue_body), state_(std::move(state)) {}
 
-void DrogueCouplingLatch::operator()(World& world, double t_s, double) {
+void DrogueCouplingLatch::operator()(World& world, double, double) {
   if (!p_.latch) return;
   if (holder_ != nullptr) {
     hold(world);
   } else {
-    try_latch(world, t_s);
+    try_latch(world);
   }
 }
 
@@ -36,7 +35,6 @@ void DrogueCouplingLatch::hold(World& world) {
   const Eigen::Vector3d on_drogue = p_.stiffness_npm * stretch + p_.damping_nspm * slip;
   const Eigen::Vector3d aft = to_eigen(X_d.getBasis().getColumn(0));
   state_->load_n = on_drogue.norm();
-  state_->pull_out_n = std::max(0.0, on_drogue.dot(aft));
   // Pull-out: the probe drawing the drogue aft (its +x) against the latches. A push into the
   // seat (contact, pushing the hose in) never releases.
   if (on_drogue.dot(aft) > p_.release_force_n) {
@@ -54,11 +52,11 @@ void DrogueCouplingLatch::release(World& world) {
   holder_->setIgnoreCollisionCheck(drogue, false);
   holder_ = nullptr;
   state_->latched_body.reset();
-  state_->load_n = state_->pull_out_n = 0.0;
+  state_->load_n = 0.0;
   armed_ = false;
 }
 
-void DrogueCouplingLatch::try_latch(World& world, double t_s) {
+void DrogueCouplingLatch::try_latch(World& world) {
   btRigidBody* drogue = world.bullet_body(drogue_body_);
   btDispatcher* dispatcher = world.dynamics().getDispatcher();
   bool on_face = false;
@@ -90,7 +88,6 @@ void DrogueCouplingLatch::try_latch(World& world, double t_s) {
       dispatcher->clearManifold(m);
       for (std::size_t b = 0; b < world.body_count(); ++b)
         if (world.bullet_body(b) == holder_) state_->latched_body = b;
-      state_->latched_s = t_s;
       ++state_->latches;
       hold(world);
       return;

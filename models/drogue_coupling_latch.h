@@ -36,11 +36,9 @@ struct DrogueCouplingParams {
 /// What the latch reports (World port "ENTITY/coupling").
 struct DrogueCouplingState {
   std::optional<std::size_t> latched_body;  ///< the body holding the drogue, if latched
-  std::optional<double> latched_s;          ///< when it last latched, seconds
   int latches = 0;                          ///< how many times it latched
   int releases = 0;                         ///< how many times the load pulled the probe out
-  double load_n = 0.0;      ///< load through the coupling, last substep, newtons (0 unlatched)
-  double pull_out_n = 0.0;  ///< its component pulling the drogue aft off the probe, newtons
+  double load_n = 0.0;  ///< load through the coupling, last substep, newtons (0 unlatched)
 };
 
 /// The per-substep latch for one drogue body (register it through a shared_ptr: World callbacks
@@ -57,7 +55,7 @@ class DrogueCouplingLatch {
  private:
   void hold(World& world);
   void release(World& world);
-  void try_latch(World& world, double t_s);
+  void try_latch(World& world);
 
   DrogueCouplingParams p_;
   std::size_t drogue_body_;

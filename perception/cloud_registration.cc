@@ -138,11 +138,7 @@ FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
   // the clouds' centroids with no rotation at all: that exact transform marks it (a result that
   // happens to be exactly it is reported as no registration too). The result must also hold
   // min_correspondences inliers.
-  Eigen::Vector3d mean_R = Eigen::Vector3d::Zero(), mean_S = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : reference_R) mean_R += p;
-  for (const Eigen::Vector3d& p : sensed_S) mean_S += p;
-  mean_R /= static_cast<double>(reference_R.size());
-  mean_S /= static_cast<double>(sensed_S.size());
+  const Eigen::Vector3d mean_R = source.GetCenter(), mean_S = target.GetCenter();
   const bool gave_up = fgr.transformation_.block<3, 3>(0, 0) == Eigen::Matrix3d::Identity() &&
                        (fgr.transformation_.block<3, 1>(0, 3) - (mean_S - mean_R)).norm() <=
                            1e-9 * (1.0 + mean_S.norm() + mean_R.norm());
