@@ -24,7 +24,7 @@ vtr_library(vtr_perception circle_fit.cc drogue_centre.cc lidar_point_cloud.cc
   pixel_projection.cc stereo_rectifier.cc stereo_disparity.cc stereo_cloud.cc
   cloud_registration.cc equivalence_ratio.cc
   # seed 002: the Peregrine range image's median blur, box and voxel filters, Algorithm 1's MSE
-  range_median_filter.cc cloud_filters.cc registration_mse.cc
+  range_median_filter.cc cloud_filters.cc registration_mse.cc receiver_registration.cc
   # seed 004 Sec. 2: red markers, Kuhn-Munkres, binocular LHM, the marker pose tracker
   hungarian_assignment.cc lhm_pose.cc marker_detection.cc marker_matching.cc
   marker_pose_tracker.cc)

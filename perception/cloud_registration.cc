@@ -53,6 +53,98 @@ double unit_double(std::mt19937_64& gen) {
 
 }  // namespace
 
+struct PreparedCloud::Data {
+  open3d::geometry::PointCloud cloud;
+  std::shared_ptr<open3d::pipelines::registration::Feature> features;
+};
+
+PreparedCloud::PreparedCloud(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
+
+PreparedCloud::PreparedCloud(std::vector<Eigen::Vector3d> points) {
+  auto data = std::make_shared<Data>();
+  data->cloud.points_ = std::move(points);
+  data_ = std::move(data);
+}
+
+PreparedCloud PreparedCloud::with_knn_normals(std::vector<Eigen::Vector3d> points,
+                                              int normal_neighbours) {
+  if (normal_neighbours < 3)
+    throw std::invalid_argument("PreparedCloud: normal_neighbours must be >= 3");
+  auto data = std::make_shared<Data>();
+  data->cloud.points_ = std::move(points);
+  if (!data->cloud.points_.empty()) {
+    const SingleThreadOpenMp one_thread;
+    data->cloud.EstimateNormals(open3d::geometry::KDTreeSearchParamKNN(normal_neighbours));
+  }
+  return PreparedCloud(std::move(data));
+}
+
+PreparedCloud PreparedCloud::with_fpfh(std::vector<Eigen::Vector3d> points,
+                                       const FgrParams& params) {
+  if (!(params.normal_radius_m > 0.0) || !(params.feature_radius_m > 0.0) ||
+      params.max_neighbours < 3) {
+    throw std::invalid_argument(
+        "PreparedCloud: normal and feature radii must be > 0 and max_neighbours >= 3");
+  }
+  auto data = std::make_shared<Data>();
+  data->cloud.points_ = std::move(points);
+  {
+    const SingleThreadOpenMp one_thread;
+    data->cloud.EstimateNormals(
+        open3d::geometry::KDTreeSearchParamHybrid(params.normal_radius_m, params.max_neighbours));
+    data->features = open3d::pipelines::registration::ComputeFPFHFeature(
+        data->cloud,
+        open3d::geometry::KDTreeSearchParamHybrid(params.feature_radius_m, params.max_neighbours));
+  }
+  return PreparedCloud(std::move(data));
+}
+
+const std::vector<Eigen::Vector3d>& PreparedCloud::points() const {
+  return data_->cloud.points_;
+}
+bool PreparedCloud::has_normals() const {
+  return data_->cloud.HasNormals();
+}
+bool PreparedCloud::has_features() const {
+  return data_->features != nullptr;
+}
+
+IcpResult register_icp(const std::vector<Eigen::Vector3d>& source_S, const PreparedCloud& target_T,
+                       const Eigen::Isometry3d& X_TS_initial, const IcpParams& params) {
+  if (!(params.max_correspondence_m > 0.0))
+    throw std::invalid_argument("register_icp: max_correspondence_m must be > 0");
+  if (params.max_iterations < 0)
+    throw std::invalid_argument("register_icp: max_iterations must be >= 0");
+  IcpResult result;
+  result.X_SR = X_TS_initial;
+  if (source_S.empty() || target_T.points().empty()) return result;
+  if (params.point_to_plane && !target_T.has_normals())
+    throw std::invalid_argument("register_icp: point-to-plane needs a target with normals");
+
+  namespace reg = open3d::pipelines::registration;
+  open3d::geometry::PointCloud source;
+  source.points_ = source_S;
+  const reg::ICPConvergenceCriteria criteria(params.relative_fitness, params.relative_rmse,
+                                             params.max_iterations);
+  reg::RegistrationResult icp;
+  {
+    const SingleThreadOpenMp one_thread;
+    const open3d::geometry::PointCloud& target = target_T.data().cloud;
+    if (params.point_to_plane) {
+      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_TS_initial.matrix(),
+                                 reg::TransformationEstimationPointToPlane(), criteria);
+    } else {
+      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_TS_initial.matrix(),
+                                 reg::TransformationEstimationPointToPoint(false), criteria);
+    }
+  }
+  result.X_SR = Eigen::Isometry3d(icp.transformation_);
+  result.rms_m = icp.inlier_rmse_;
+  result.fitness = icp.fitness_;
+  result.correspondences = icp.correspondence_set_.size();
+  return result;
+}
+
 IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& reference_R,
                                        const std::vector<Eigen::Vector3d>& sensed_S,
                                        const Eigen::Isometry3d& X_SR_initial,
@@ -66,38 +158,20 @@ IcpResult register_reference_to_sensed(const std::vector<Eigen::Vector3d>& refer
   if (params.point_to_plane && params.normal_neighbours < 3) {
     throw std::invalid_argument("register_reference_to_sensed: normal_neighbours must be >= 3");
   }
-  IcpResult result;
-  result.X_SR = X_SR_initial;
-  if (reference_R.empty() || sensed_S.empty()) return result;
-
-  namespace reg = open3d::pipelines::registration;
-  open3d::geometry::PointCloud source;  // the reference model, moved onto the sensed cloud
-  open3d::geometry::PointCloud target;  // the sensed cloud
-  source.points_ = reference_R;
-  target.points_ = sensed_S;
-  const reg::ICPConvergenceCriteria criteria(params.relative_fitness, params.relative_rmse,
-                                             params.max_iterations);
-  reg::RegistrationResult icp;
-  {
-    const SingleThreadOpenMp one_thread;
-    if (params.point_to_plane) {
-      target.EstimateNormals(open3d::geometry::KDTreeSearchParamKNN(params.normal_neighbours));
-      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_SR_initial.matrix(),
-                                 reg::TransformationEstimationPointToPlane(), criteria);
-    } else {
-      icp = reg::RegistrationICP(source, target, params.max_correspondence_m, X_SR_initial.matrix(),
-                                 reg::TransformationEstimationPointToPoint(false), criteria);
-    }
+  if (reference_R.empty() || sensed_S.empty()) {
+    IcpResult result;
+    result.X_SR = X_SR_initial;
+    return result;
   }
-  result.X_SR = Eigen::Isometry3d(icp.transformation_);
-  result.rms_m = icp.inlier_rmse_;
-  result.fitness = icp.fitness_;
-  result.correspondences = icp.correspondence_set_.size();
-  return result;
+  const PreparedCloud target =
+      params.point_to_plane ? PreparedCloud::with_knn_normals(sensed_S, params.normal_neighbours)
+                            : PreparedCloud(sensed_S);
+  return register_icp(reference_R, target, X_SR_initial, params);
 }
 
-FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
-                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params) {
+namespace {
+
+void check_fgr_params(const FgrParams& params) {
   if (!(params.normal_radius_m > 0.0) || !(params.feature_radius_m > 0.0) ||
       !(params.division_factor > 1.0) || !(params.max_correspondence > 0.0) ||
       !(params.tuple_scale > 0.0 && params.tuple_scale < 1.0) || params.max_neighbours < 3 ||
@@ -106,11 +180,20 @@ FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
         "register_fgr: radii and max_correspondence must be > 0, division_factor > 1, "
         "tuple_scale in (0, 1), max_neighbours >= 3, iteration_number and tuple_max_count >= 1");
   }
+}
+
+}  // namespace
+
+FgrResult register_fgr(const PreparedCloud& reference_R,
+                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params) {
+  check_fgr_params(params);
+  if (!reference_R.has_features())
+    throw std::invalid_argument("register_fgr: the reference has no FPFH features");
   FgrResult result;
-  if (reference_R.size() < 3 || sensed_S.size() < 3) return result;
+  if (reference_R.points().size() < 3 || sensed_S.size() < 3) return result;
   namespace reg = open3d::pipelines::registration;
-  open3d::geometry::PointCloud source, target;
-  source.points_ = reference_R;
+  const open3d::geometry::PointCloud& source = reference_R.data().cloud;
+  open3d::geometry::PointCloud target;
   target.points_ = sensed_S;
   reg::FastGlobalRegistrationOption option(params.division_factor, params.use_absolute_scale, true,
                                            params.max_correspondence, params.iteration_number,
@@ -118,17 +201,20 @@ FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
   reg::RegistrationResult fgr;
   {
     const SingleThreadOpenMp one_thread;
-    const open3d::geometry::KDTreeSearchParamHybrid normals(params.normal_radius_m,
-                                                            params.max_neighbours);
-    const open3d::geometry::KDTreeSearchParamHybrid features(params.feature_radius_m,
-                                                             params.max_neighbours);
-    source.EstimateNormals(normals);
-    target.EstimateNormals(normals);
-    const auto source_features = reg::ComputeFPFHFeature(source, features);
-    const auto target_features = reg::ComputeFPFHFeature(target, features);
+    target.EstimateNormals(
+        open3d::geometry::KDTreeSearchParamHybrid(params.normal_radius_m, params.max_neighbours));
+    const auto target_features = reg::ComputeFPFHFeature(
+        target,
+        open3d::geometry::KDTreeSearchParamHybrid(params.feature_radius_m, params.max_neighbours));
     open3d::utility::random::Seed(static_cast<int>(params.seed & 0x7fffffff));
-    fgr = reg::FastGlobalRegistrationBasedOnFeatureMatching(source, target, *source_features,
-                                                            *target_features, option);
+    try {
+      fgr = reg::FastGlobalRegistrationBasedOnFeatureMatching(
+          source, target, *reference_R.data().features, *target_features, option);
+    } catch (const std::exception&) {
+      // Open3D 0.16 throws when the feature matching leaves a single correspondence (its tuple
+      // test then draws from an empty range): that is "too few correspondences" too.
+      return result;
+    }
   }
   result.X_SR = Eigen::Isometry3d(fgr.transformation_);
   result.rms_m = fgr.inlier_rmse_;
@@ -144,6 +230,13 @@ FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
                            1e-9 * (1.0 + mean_S.norm() + mean_R.norm());
   result.registered = !gave_up && result.correspondences >= params.min_correspondences;
   return result;
+}
+
+FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
+                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params) {
+  check_fgr_params(params);
+  if (reference_R.size() < 3 || sensed_S.size() < 3) return FgrResult{};
+  return register_fgr(PreparedCloud::with_fpfh(reference_R, params), sensed_S, params);
 }
 
 std::vector<Eigen::Vector3d> sample_mesh_surface(const std::vector<Eigen::Vector3d>& vertices,

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace vtr {
@@ -74,10 +75,56 @@ struct FgrResult {
                                     ///< max_correspondence metres after the transform
 };
 
+/// A fixed cloud prepared once for many registrations against it (a receiver's reference
+/// model): its points, with normals when point-to-plane ICP or FGR needs them, and FPFH features
+/// for FGR. Copies share the prepared data (it is immutable).
+class PreparedCloud {
+ public:
+  /// Points only (metres): enough for point-to-point ICP.
+  explicit PreparedCloud(std::vector<Eigen::Vector3d> points);
+  /// With each point's normal fitted to its `normal_neighbours` nearest points (Open3D KNN), as
+  /// point-to-plane ICP's target needs. Throws std::invalid_argument when normal_neighbours < 3.
+  static PreparedCloud with_knn_normals(std::vector<Eigen::Vector3d> points, int normal_neighbours);
+  /// With normals within params.normal_radius_m and FPFH features within
+  /// params.feature_radius_m (at most params.max_neighbours each), as register_fgr needs. Throws
+  /// std::invalid_argument on non-positive radii or max_neighbours < 3.
+  static PreparedCloud with_fpfh(std::vector<Eigen::Vector3d> points, const FgrParams& params);
+
+  /// The points, metres.
+  const std::vector<Eigen::Vector3d>& points() const;
+  /// True when normals were fitted (with_knn_normals or with_fpfh).
+  bool has_normals() const;
+  /// True when FPFH features were computed (with_fpfh).
+  bool has_features() const;
+
+  struct Data;  ///< Open3D's cloud and features (defined in the .cc)
+  /// The prepared data, for the registration functions.
+  const Data& data() const { return *data_; }
+
+ private:
+  explicit PreparedCloud(std::shared_ptr<const Data> data);
+  std::shared_ptr<const Data> data_;
+};
+
+/// ICP of `source_S` onto the prepared `target_T` from X_TS_initial: IcpResult::X_SR is then the
+/// pose X_TS that maps source points onto the target (p_T = X_TS p_S), correspondences count
+/// source points. Point-to-plane uses the target's normals (throws std::invalid_argument when it
+/// has none). Deterministic (one OpenMP thread). An empty cloud returns X_TS_initial with no
+/// correspondences. Throws std::invalid_argument when max_correspondence_m <= 0 or
+/// max_iterations < 0.
+IcpResult register_icp(const std::vector<Eigen::Vector3d>& source_S, const PreparedCloud& target_T,
+                       const Eigen::Isometry3d& X_TS_initial, const IcpParams& params);
+
+/// register_fgr with the reference's normals and features prepared once (PreparedCloud::with_fpfh
+/// at the same radii; throws std::invalid_argument when it has no features).
+FgrResult register_fgr(const PreparedCloud& reference_R,
+                       const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params);
+
 /// Seed 002 Sec. 2.3.4.3: FPFH features on both clouds (normals within normal_radius_m, features
 /// within feature_radius_m), then Open3D's Fast Global Registration of the reference (frame R)
 /// onto the sensed cloud (frame S). No initial pose: FGR is global. Deterministic (one OpenMP
-/// thread, Open3D's generator seeded with `seed`). Fewer than 3 points in either cloud: not
+/// thread, Open3D's generator seeded with `seed`). Fewer than 3 points in either cloud, or feature
+/// matching that leaves Open3D too few correspondences to run (it throws on a single one): not
 /// registered. Throws std::invalid_argument on non-positive radii, factors or counts.
 FgrResult register_fgr(const std::vector<Eigen::Vector3d>& reference_R,
                        const std::vector<Eigen::Vector3d>& sensed_S, const FgrParams& params);

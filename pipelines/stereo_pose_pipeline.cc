@@ -14,6 +14,7 @@
 #include "interfaces/units.h"
 #include "perception/stereo_cloud.h"
 #include "perception/stereo_rectifier.h"
+#include "pipelines/entity_surface.h"
 #include "pipelines/estimate_log.h"
 #include "pipelines/pipeline_config.h"
 #include "pipelines/pose_error.h"
@@ -101,15 +102,6 @@ Eigen::Isometry3d pose_of(const std::array<double, 3>& p, const std::array<doubl
   return X;
 }
 
-// The root body of an entity: the body named ENTITY, else its first part ENTITY/...
-std::size_t root_body(const World& world, const std::string& entity) {
-  if (const auto body = world.find_body(entity)) return *body;
-  for (std::size_t i = 0; i < world.body_count(); ++i) {
-    if (world.body_name(i).rfind(entity + "/", 0) == 0) return i;
-  }
-  throw RunFailure("stereo_pose: entity '" + entity + "' has no body in the world");
-}
-
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& p : points) sum += p;
@@ -124,8 +116,8 @@ class StereoPosePipeline final : public SimPipeline {
     if (camera_ == nullptr || camera_->outputs().latest<StereoCameraFrame>() == nullptr) {
       throw RunFailure("stereo_pose: sensor '" + params_.sensor + "' is not a camera");
     }
-    receiver_ = root_body(world, params_.receiver);
-    tanker_ = root_body(world, params_.tanker);
+    receiver_ = entity_root_body(world, params_.receiver, "stereo_pose");
+    tanker_ = entity_root_body(world, params_.tanker, "stereo_pose");
     // The reference's sample points come from the pipeline's own stream (DESIGN.md determinism).
     RandomStream reference_stream(runtime.scenario.seed, "pipeline/" + name_ + "/reference");
     reference_ = reference_cloud(world, reference_stream.next_u64());
@@ -188,27 +180,9 @@ class StereoPosePipeline final : public SimPipeline {
 
   // Points on the receiver's visual meshes, in the receiver's root body frame.
   std::vector<Eigen::Vector3d> reference_cloud(const World& world, std::uint64_t seed) const {
-    std::vector<Eigen::Vector3d> vertices;
-    std::vector<std::array<int, 3>> triangles;
-    const Eigen::Isometry3d X_RW = world.state(receiver_).pose().inverse();
-    for (std::size_t i = 0; i < world.body_count(); ++i) {
-      const std::string& body = world.body_name(i);
-      if (body != params_.receiver && body.rfind(params_.receiver + "/", 0) != 0) continue;
-      const auto& mesh = world.body_visual(i);
-      if (!mesh) continue;
-      const Eigen::Isometry3d X_RB = X_RW * world.state(i).pose();
-      const int base = static_cast<int>(vertices.size());
-      for (const auto& p : mesh->positions_m) vertices.push_back(X_RB * p.cast<double>());
-      for (const auto& t : mesh->triangles) {
-        triangles.push_back({base + static_cast<int>(t[0]), base + static_cast<int>(t[1]),
-                             base + static_cast<int>(t[2])});
-      }
-    }
-    if (triangles.empty()) {
-      throw RunFailure("stereo_pose: receiver '" + params_.receiver + "' has no visual mesh");
-    }
-    return sample_mesh_surface(vertices, triangles,
-                               static_cast<std::size_t>(params_.reference_points), seed);
+    return entity_surface_points(world, params_.receiver, receiver_,
+                                 static_cast<std::size_t>(params_.reference_points), seed,
+                                 "stereo_pose");
   }
 
   void process(const StereoCameraFrame& frame, const World& world) {

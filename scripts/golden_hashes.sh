@@ -10,12 +10,13 @@
 # level, filter) is not a change of output. Their hashes were taken from outputs whose bytes
 # still matched the byte hashes recorded before the refactor (commit 38e76f5).
 #
-# Hashed per run: truth.csv, events.jsonl, estimates.csv, hose.csv and every file under frames/.
+# Hashed per run: truth.csv, events.jsonl, estimates.csv, hose.csv, registration_clouds.csv and
+# every file under frames/.
 # CSV files are hashed without the columns whose header starts with "air." (the recorded gust,
 # added after the goldens were taken), so the goldens hold the columns that existed before.
-# Sweeps: results.csv without the wall-clock columns (wall_time_s, real_time_factor), run from a
-# copy of scenarios/ so the run ids (which hash the sweep's relative scenario path) do not
-# depend on where the checkout is.
+# Sweeps: results.csv without the wall-clock columns (wall_time_s, real_time_factor and the
+# metrics named *_wall_ms), run from a copy of scenarios/ so the run ids (which hash the sweep's
+# relative scenario path) do not depend on where the checkout is.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-}
@@ -43,6 +44,8 @@ runs=(
   "airborne_probe_drogue_calm 6"
   "airborne_probe_drogue_light 6"
   "airborne_probe_drogue_moderate 6"
+  "boom_lidar_approach 3"
+  "boom_lidar_ground_carts 3"
   "conference_room full"
   "falling_bodies full"
   "flash_lidar_demo full"
@@ -93,7 +96,7 @@ hash_file() {
 hash_run() {
   local label=$1 dir=$2 rel
   local hash
-  for rel in truth.csv events.jsonl estimates.csv hose.csv; do
+  for rel in truth.csv events.jsonl estimates.csv hose.csv registration_clouds.csv; do
     [ -f "$dir/$rel" ] || continue
     hash=$(hash_file "$dir/$rel")  # a failing hash (unreadable PNG) stops the script
     echo "$hash  $label/$rel"
@@ -108,7 +111,7 @@ hash_run() {
 
 # Prints the hash of a sweep's results.csv without the wall-clock columns.
 hash_results() {
-  awk -v drop='^(wall_time_s|real_time_factor)$' "$csv_without" "$1" | sha256sum | cut -d' ' -f1
+  awk -v drop='^(wall_time_s|real_time_factor|.*_wall_ms)$' "$csv_without" "$1" | sha256sum | cut -d' ' -f1
 }
 
 out="$work/outputs.sha256"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "interfaces/lens_distortion.h"
 #include "interfaces/pinhole.h"
@@ -164,10 +165,28 @@ void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry
   }
 }
 
-void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& p,
-                           const LidarDefectMaps& defects, RandomStream& rng,
-                           const FlashLidarTruth& truth, FlashLidarFrame& f) {
+std::string lidar_lut_bias_stream_name(std::string_view sensor_name, std::uint64_t sequence) {
+  std::string name = "sensor/";
+  name += sensor_name;
+  name += "/lut_bias/";
+  name += std::to_string(sequence);
+  return name;
+}
+
+double lidar_lut_bias_m(const LidarNoiseParams& noise, std::uint64_t root_seed,
+                        std::string_view sensor_name, std::uint64_t sequence) {
+  const LidarLutBiasParams& b = noise.lut_bias;
+  if (!noise.enabled || !b.enabled) return 0.0;
+  RandomStream stream(root_seed, lidar_lut_bias_stream_name(sensor_name, sequence));
+  return b.mean_m + b.sigma_m * stream.normal();  // exactly one normal per frame
+}
+
+double lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& p,
+                             const LidarDefectMaps& defects, RandomStream& rng,
+                             const FlashLidarTruth& truth, FlashLidarFrame& f, double lut_bias_m) {
   const LidarNoiseParams& z = p.noise;
+  // The ideal frame is noise free: no bias either.
+  const double bias = z.enabled ? lut_bias_m : 0.0;
   const double threshold = p.laser.detection_threshold_counts;
   const double saturation = p.laser.saturation_level_counts;
   const std::size_t n = f.size();
@@ -202,6 +221,9 @@ void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidar
         range += lidar_range_walk_m(z.rise_time_s, threshold, a);
       const double sigma = z.range_sigma_m + z.range_sigma_per_m * ideal;
       if (sigma > 0.0) range += sigma * rng.normal();
+      // The frame's LUT bias (seed 002 Sec. 4.5): the same offset on every return, after the
+      // other noise terms and before quantisation. Skipped at 0 so that disabled is bit-exact.
+      if (bias != 0.0) range += bias;
       if (z.quantization_m > 0.0)
         range = round_to_nearest(range / z.quantization_m) * z.quantization_m;
     }
@@ -210,6 +232,7 @@ void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidar
     f.intensity_counts[i] = static_cast<std::uint16_t>(std::min(a, saturation) + 0.5);
     f.flags[i] = saturated ? (kLidarValid | kLidarSaturated) : kLidarValid;
   }
+  return bias;
 }
 
 }  // namespace vtr

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/random_stream.h"
@@ -75,12 +77,28 @@ void lidar_ideal_stage(const IdealRangeImage& rendered, const FlashLidarGeometry
                        double extinction_per_m, std::vector<float>& amplitude,
                        FlashLidarTruth& truth);
 
+/// Name of the random stream of frame `sequence`'s LUT bias: "sensor/<sensor_name>/lut_bias/<n>".
+/// One stream per frame, apart from the noise stream, so enabling the bias changes no other draw.
+std::string lidar_lut_bias_stream_name(std::string_view sensor_name, std::uint64_t sequence);
+
+/// The LUT range bias of frame `sequence` of sensor `sensor_name` in the run seeded `root_seed`,
+/// metres (seed 002 Sec. 4.5): mean_m + sigma_m * one standard normal drawn from the stream
+/// lidar_lut_bias_stream_name(sensor_name, sequence). 0, and nothing drawn, when noise.enabled or
+/// noise.lut_bias.enabled is false. A pure function, so the truth side can recompute the bias of
+/// any frame.
+double lidar_lut_bias_m(const LidarNoiseParams& noise, std::uint64_t root_seed,
+                        std::string_view sensor_name, std::uint64_t sequence);
+
 /// Detection stage, one pass over the pixels: gain non-uniformity, dead/hot pixels, dropouts,
 /// threshold, saturation (walk-free, seed 000 Sec. 2.3), range walk, Gaussian noise
-/// sigma = a + b r, quantisation. With noise disabled only threshold and saturation apply.
-/// Reads truth.ideal_range_m; writes frame.range_m, intensity_counts and flags.
-void lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& params,
-                           const LidarDefectMaps& defects, RandomStream& noise_stream,
-                           const FlashLidarTruth& truth, FlashLidarFrame& frame);
+/// sigma = a + b r, the frame's LUT bias `lut_bias_m` (metres, from lidar_lut_bias_m; added to
+/// every return after the other noise terms and before quantisation, not to hot pixels' random
+/// ranges), quantisation. With noise disabled only threshold and saturation apply (no bias).
+/// Reads truth.ideal_range_m; writes frame.range_m, intensity_counts and flags. Returns the bias
+/// applied to this frame's returns, metres (0 with noise disabled).
+double lidar_detection_stage(const std::vector<float>& amplitude, const FlashLidarParams& params,
+                             const LidarDefectMaps& defects, RandomStream& noise_stream,
+                             const FlashLidarTruth& truth, FlashLidarFrame& frame,
+                             double lut_bias_m = 0.0);
 
 }  // namespace vtr

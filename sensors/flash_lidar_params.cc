@@ -61,12 +61,24 @@ void visit_noise(ParamVisitor& v, LidarNoiseParams& n) {
   v.number("dropout_probability", n.dropout_probability, "",
            "per pixel and frame chance of losing a return")
       .within(0, 1);
+  v.group("lut_bias",
+          "per-frame range bias of the generalised LUT (seed 002 Sec. 4.5): each frame draws one "
+          "b ~ N(mean_m, sigma_m^2) and adds it to every return of that frame; assumed "
+          "independent of range; off in every preset and whenever noise is disabled",
+          [&] {
+            v.flag("enabled", n.lut_bias.enabled, "draw and apply the per-frame bias");
+            v.number("mean_m", n.lut_bias.mean_m, "m",
+                     "mean bias (seed 002: 11.11, 11.95, 11.01 ft at 12.4 ft -> -1.043 ft)");
+            v.number("sigma_m", n.lut_bias.sigma_m, "m",
+                     "standard deviation of the bias across frames (seed 002: 0.516 ft)")
+                .at_least(0);
+          });
 }
 
 }  // namespace
 
 std::vector<std::string> flash_lidar_preset_names() {
-  return {"asc_128", "peregrine_32x128", "peregrine_32x128_measured"};
+  return {"asc_128", "peregrine_32x128", "peregrine_32x128_measured", "peregrine_32x128_ideal"};
 }
 
 FlashLidarParams flash_lidar_preset(const std::string& name) {
@@ -83,6 +95,9 @@ FlashLidarParams flash_lidar_preset(const std::string& name) {
     p.noise.range_sigma_m = 0.2;  // seed 002: sigma 0.2 m observed at 30 m
     p.noise.range_sigma_per_m = 0.0;
   }
+  // Seed 002's question of what the sensor's noise costs: the same camera without any error
+  // term (the ideal frame: detection threshold, saturation and range limits only).
+  if (name == "peregrine_32x128_ideal") p.noise.enabled = false;
   return p;
 }
 
@@ -164,6 +179,9 @@ void visit_params(ParamVisitor& v, FlashLidarParams& p) {
   v.integer("record_every", p.record_every, "frames",
             "with record: write frames whose sequence % this == 0")
       .at_least(1);
+  v.flag("record_udp", p.record_udp,
+         "with record: also write each frame as the Peregrine's 11 UDP payloads, "
+         "<frame>_udp.b64, one Base64 payload per line (as seed 002 Sec. 3.8's logger kept them)");
 }
 
 }  // namespace vtr

@@ -25,6 +25,20 @@ struct LidarLaserParams {
       45.0;  ///< incidence angle where the retro lobe falls to 1/e, degrees
 };
 
+/// Per-frame range bias left by the camera's generalised look-up table (seed 002 Sec. 4.5: "at
+/// 12.4 feet the LiDAR returned 11.11, 11.95, and 11.01 feet in 3 different tests"). When enabled,
+/// every frame draws one b ~ N(mean_m, sigma_m^2) and adds it to every return of that frame. The
+/// bias is assumed independent of range (the seed measured one range only). Off by default in
+/// every preset; noise.enabled = false turns it off too.
+struct LidarLutBiasParams {
+  bool enabled = false;  ///< draw and apply the per-frame bias
+  // Defaults from the seed's three errors -1.29, -0.45, -1.39 ft (returned - 12.4 ft):
+  // mean -3.13 / 3 = -1.04333 ft = -0.318008 m; sample standard deviation
+  // sqrt(0.533067 / 2) = 0.516269 ft = 0.157359 m (0.3048 m/ft), rounded to millimetres.
+  double mean_m = -0.318;  ///< mean of the per-frame bias, metres (negative: reads short)
+  double sigma_m = 0.157;  ///< standard deviation of the per-frame bias across frames, metres, >= 0
+};
+
 /// Range errors and detector defects; every term can be switched off.
 struct LidarNoiseParams {
   bool enabled = true;              ///< false: the ideal frame (threshold and clipping only)
@@ -38,6 +52,7 @@ struct LidarNoiseParams {
   double hot_pixel_fraction = 0.0;     ///< fixed hot pixels that report random returns, 0..1
   double gain_nonuniformity = 0.02;    ///< per-pixel gain spread (relative sigma), >= 0
   double dropout_probability = 0.0;    ///< per pixel and frame chance of losing a return, 0..1
+  LidarLutBiasParams lut_bias;         ///< per-frame LUT range bias (seed 002 Sec. 4.5), off
 };
 
 /// A resolved flash-LiDAR sensor.
@@ -59,11 +74,15 @@ struct FlashLidarParams {
   LidarNoiseParams noise;
   bool record = false;            ///< write frames/<sensor>/...
   std::int64_t record_every = 1;  ///< with record: write frames whose sequence % this == 0
+  /// With record: also write each recorded frame as the Peregrine's UDP payloads (seed 002
+  /// Sec. 3.2 and Table 1, interfaces/peregrine_codec.h), one Base64 line per payload.
+  bool record_udp = false;
 };
 
 /// Names of the presets: asc_128 (seed 000, 128x128, 30 deg), peregrine_32x128 (seed 002,
 /// 128 columns x 32 rows, 15 deg, 4 cm + 1 % noise), peregrine_32x128_measured (as before with the
-/// sigma = 0.2 m seed 002 reports at 30 m).
+/// sigma = 0.2 m seed 002 reports at 30 m), peregrine_32x128_ideal (as before with noise off: no
+/// range noise, walk, quantisation, defects or LUT bias).
 std::vector<std::string> flash_lidar_preset_names();
 
 /// Defaults of a preset. Precondition: the name is one of flash_lidar_preset_names().

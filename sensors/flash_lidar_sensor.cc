@@ -8,6 +8,7 @@
 #include "engine/number_format.h"
 #include "engine/rotation.h"
 #include "engine/yaml_json.h"
+#include "interfaces/peregrine_codec.h"
 #include "interfaces/pixel_ray.h"
 #include "sensors/lidar_frame_io.h"
 
@@ -62,7 +63,9 @@ void FlashLidarSensor::capture(const World& world) {
   runtime_.render_views(world, render_jobs_);
   lidar_ideal_stage(rendered_, geometry_, params_, materials_, extinction_per_m_, amplitude_,
                     truth_);
-  lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, truth_, frame_);
+  // The frame's LUT bias comes from a stream of its own (0 and no draw when disabled).
+  const double lut_bias_m = lidar_lut_bias_m(params_.noise, runtime_.scenario.seed, name_, frames_);
+  lidar_detection_stage(amplitude_, params_, defects_, noise_stream_, truth_, frame_, lut_bias_m);
   frame_.sequence = frames_;
   truth_.sequence = frames_;
   frame_.stamp_s = world.time_s();
@@ -103,6 +106,15 @@ void FlashLidarSensor::record(const FlashLidarFrame& f) {
     }
   }
   write_file_atomic(base + ".pcd", pcd_binary_bytes(points, intensity));
+  if (params_.record_udp) {
+    PeregrineStreamConfig stream;
+    stream.width = f.width;
+    stream.height = f.height;
+    std::string lines;
+    for (const std::string& payload : packetize_peregrine_frame(f, stream))
+      lines += base64_text(payload) + "\n";
+    write_file_atomic(base + "_udp.b64", lines);
+  }
   std::ostream& out = index_->stream();
   out << f.sequence << ',' << format_number(f.stamp_s);
   for (double v : f.p_WS_m) out << ',' << format_number(v);

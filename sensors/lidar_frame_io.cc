@@ -1,5 +1,8 @@
 #include "sensors/lidar_frame_io.h"
 
+#include <boost/archive/iterators/base64_from_binary.hpp>
+#include <boost/archive/iterators/transform_width.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -49,6 +52,16 @@ std::string lidar_intensity_png(const FlashLidarFrame& f) {
     rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey;
   }
   return png_bytes(rgb, f.width, f.height);
+}
+
+std::string base64_text(const std::string& bytes) {
+  // Six bits at a time from the bytes, each mapped to its character; the last group is padded
+  // with zero bits, then '=' brings the text to a multiple of four characters.
+  using namespace boost::archive::iterators;
+  using Encoder = base64_from_binary<transform_width<std::string::const_iterator, 6, 8>>;
+  std::string text(Encoder(bytes.begin()), Encoder(bytes.end()));
+  text.append((4 - text.size() % 4) % 4, '=');
+  return text;
 }
 
 }  // namespace vtr

@@ -1,5 +1,5 @@
-// Files of a recorded flash-LiDAR frame: the images behind the .npy files and PNG previews
-// (the .npy and PCD codecs are engine/array_io.h).
+// Files of a recorded flash-LiDAR frame: the images behind the .npy files, PNG previews and the
+// Base64 text of its UDP payloads (the .npy and PCD codecs are engine/array_io.h).
 #pragma once
 
 #include <string>
@@ -26,5 +26,9 @@ std::vector<float> lidar_intensity_image(const FlashLidarFrame& frame);
 std::string lidar_range_png(const FlashLidarFrame& frame, double max_range_m);
 /// PNG bytes of the intensity, grey 0..4095 counts; black = no return.
 std::string lidar_intensity_png(const FlashLidarFrame& frame);
+
+/// RFC 4648 Base64 (standard alphabet, '=' padding, no line breaks) of `bytes`: how seed 002
+/// Sec. 3.8's logger stored each Peregrine UDP payload.
+std::string base64_text(const std::string& bytes);
 
 }  // namespace vtr

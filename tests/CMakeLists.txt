@@ -40,6 +40,11 @@ set(vtr_release_only_multicopter_boom_pipeline_test
     # MulticopterBoom.RealisticNavigation...: the same pipeline with the navigation errors and link
     MulticopterBoom.IdealNavigationHoldsTheContactPositionAndTheBoomMakesContact
     MulticopterBoom.SameSeedSameEstimates)  # MulticopterBoom.RealisticNavigation...: longer
+set(vtr_release_only_boom_lidar_registration_test
+    # BoomLidar.SameSeedSameOutputsAndTheReportDrawsTheFigures: the same pipeline, scenario and
+    # report for 3 s (the full approaches take minutes under ASan)
+    BoomLidar.MeasuredPeregrineReproducesSeed002AndAnIdealCameraDoesBetterAtEveryRange
+    BoomLidar.GroundCartsNoiseAndLutBiasCostDecimetres)
 set(vtr_release_only_marker_matching_test
     # MarkerMatching.FirstFrameWithMissingMarkerAndClutter: the same first-frame search, harder
     MarkerMatching.FirstFrameFromLayoutAlone)
@@ -424,3 +429,9 @@ vtr_test(pipeline_config_test pipelines/pipeline_config_test.cc LIBS vtr_pipelin
 vtr_test(registration_mse_test perception/registration_mse_test.cc LIBS vtr_perception)
 vtr_test(cloud_filters_test perception/cloud_filters_test.cc LIBS vtr_perception)
 vtr_test(range_median_filter_test perception/range_median_filter_test.cc LIBS vtr_perception)
+vtr_test(receiver_registration_test perception/receiver_registration_test.cc LIBS vtr_perception)
+vtr_test(boom_lidar_registration_test pipelines/boom_lidar_registration_test.cc
+         LIBS vtr_test_support vtr_report LABELS integration)
+vtr_test(entity_surface_test pipelines/entity_surface_test.cc LIBS vtr_test_support)
+vtr_test(registration_figures_test engine/report/registration_figures_test.cc
+         LIBS vtr_test_support vtr_report)

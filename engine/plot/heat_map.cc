@@ -21,7 +21,7 @@ void write_heat_map(const HeatMap& map, const std::string& path, int width_px, i
   }
   if (!shaped) throw std::runtime_error(path + ": heat map values do not match its axes");
   const std::string partial = begin_plot_output(path, width_px, height_px);
-  // cmap1: red (value_min) -> yellow -> green (value_max), in RGB.
+  // cmap1: red (value_min) -> yellow -> green (value_max), in RGB (reversed when low_is_good).
   PLFLT at[3] = {0.0, 0.5, 1.0}, r[3] = {0.84, 0.99, 0.10}, g[3] = {0.19, 0.85, 0.60},
         b[3] = {0.15, 0.35, 0.33};
   plscmap1n(256);
@@ -40,9 +40,10 @@ void write_heat_map(const HeatMap& map, const std::string& path, int width_px, i
                     static_cast<PLFLT>(col + 1), static_cast<PLFLT>(col)};
       PLFLT y[4] = {static_cast<PLFLT>(row), static_cast<PLFLT>(row), static_cast<PLFLT>(row + 1),
                     static_cast<PLFLT>(row + 1)};
-      if (std::isfinite(v))
-        plcol1(std::clamp((v - map.value_min) / span, 0.0, 1.0));
-      else
+      if (std::isfinite(v)) {
+        const double t = std::clamp((v - map.value_min) / span, 0.0, 1.0);
+        plcol1(map.low_is_good ? 1.0 - t : t);
+      } else
         plcol0(14);
       plfill(4, x, y);
       plcol0(15);

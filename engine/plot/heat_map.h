@@ -15,8 +15,9 @@ struct HeatMap {
   std::vector<std::string> y_ticks;            ///< one label per row (bottom row first)
   std::vector<std::vector<double>> values;     ///< values[row][column]; NaN = no data (grey)
   std::vector<std::vector<std::string>> text;  ///< optional, same shape as values
-  double value_min = 0.0;                      ///< drawn red
-  double value_max = 1.0;                      ///< drawn green
+  double value_min = 0.0;                      ///< drawn red (green when low_is_good)
+  double value_max = 1.0;                      ///< drawn green (red when low_is_good)
+  bool low_is_good = false;                    ///< true for errors: small values drawn green
 };
 
 /// Writes the heat map to `path` (".png" or ".svg"), atomically. Throws std::runtime_error

@@ -16,6 +16,7 @@
 #include "engine/number_format.h"
 #include "engine/plot/line_plot.h"
 #include "engine/report/html_report.h"
+#include "engine/report/registration_figures.h"
 #include "engine/report/report_figure.h"
 
 namespace vtr {
@@ -385,9 +386,15 @@ std::string write_run_report(const std::string& run_dir, const RunReportOptions&
   if (fs::exists(run_dir + "/estimates.csv")) {
     const CsvTable est = read_csv_file(run_dir + "/estimates.csv");
     marker_frames = est.has("gated") && est.has("angle_error_deg");
-    estimate_figures(est, fig_dir, report);
+    if (is_registration_estimates(est))
+      registration_error_figures(est, fig_dir, report);
+    else
+      estimate_figures(est, fig_dir, report);
     closure_figure(est, fig_dir, report);
   }
+  if (fs::exists(run_dir + "/registration_clouds.csv"))
+    registration_cloud_figures(read_csv_file(run_dir + "/registration_clouds.csv"), fig_dir,
+                               report);
   if (fs::exists(run_dir + "/hose.csv"))
     hose_figures(read_csv_file(run_dir + "/hose.csv"), fig_dir, report);
   overlay_strip(run_dir, options.strip_frames, marker_frames, report);

@@ -73,6 +73,33 @@ std::string percent(double fraction) {
   return text;
 }
 
+// The mean of the error metric in each cell of the success map's grid, small values green.
+void error_heat_map(HeatMap map, const std::vector<std::vector<double>>& sum,
+                    const std::vector<std::vector<double>>& n, const std::string& metric,
+                    const std::string& fig_dir, HtmlReport& report) {
+  map.title = "Mean " + metric;
+  map.low_is_good = true;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < map.values.size(); ++i) {
+    for (std::size_t j = 0; j < map.values[i].size(); ++j) {
+      map.values[i][j] = n[i][j] > 0 ? sum[i][j] / n[i][j] : NAN;
+      char text[32] = "";
+      if (n[i][j] > 0) std::snprintf(text, sizeof text, "%.3g", map.values[i][j]);
+      map.text[i][j] = text;
+      if (n[i][j] > 0) lo = std::min(lo, map.values[i][j]), hi = std::max(hi, map.values[i][j]);
+    }
+  }
+  if (!std::isfinite(lo)) return;  // no run has the metric
+  map.value_min = lo;
+  map.value_max = hi;
+  write_heat_map(map, fig_dir + "/error_heat_map.svg");
+  write_heat_map(map, fig_dir + "/error_heat_map.png");
+  report.heading("Mean " + metric + " over " + map.x_label + " and " + map.y_label);
+  report.figure(fig_dir + "/error_heat_map.png",
+                "Mean " + metric + " of the runs in each cell (green: smallest, red: largest)",
+                fig_dir + "/error_heat_map.svg");
+}
+
 }  // namespace
 
 std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOptions& options) {
@@ -179,6 +206,7 @@ std::string write_sweep_report(const std::string& sweep_dir, const SweepReportOp
         "Share of runs with " + success_text + " in each cell, over every other axis and seed",
         fig_dir + "/success_heat_map.svg");
     report.table(cells, true);
+    if (has_error) error_heat_map(map, error_sum, error_n, options.error_metric, fig_dir, report);
   }
 
   if (has_error) {

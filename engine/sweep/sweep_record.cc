@@ -185,15 +185,27 @@ const std::vector<std::string>& wall_clock_columns() {
   return columns;
 }
 
+bool is_wall_clock_metric(const std::string& name) {
+  static const std::string suffix = "_wall_ms";
+  return name.size() > suffix.size() &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool is_wall_clock_column(const std::string& name) {
+  for (const std::string& column : wall_clock_columns())
+    if (name == column) return true;
+  return is_wall_clock_metric(name);
+}
+
 CsvTable sweep_results(const SweepPlan& plan, const std::string& sweep_dir,
                        const std::vector<std::size_t>& runs) {
   std::vector<std::pair<std::size_t, nlohmann::json>> complete;
-  std::set<std::string> metric_names;
+  std::set<std::string> metric_names, wall_metric_names;
   for (std::size_t index : runs) {
     nlohmann::json summary;
     if (!run_is_complete(sweep_dir + "/" + plan.runs[index].dir(), &summary)) continue;
     for (auto it = summary["metrics"].begin(); it != summary["metrics"].end(); ++it)
-      metric_names.insert(it.key());
+      (is_wall_clock_metric(it.key()) ? wall_metric_names : metric_names).insert(it.key());
     complete.emplace_back(index, std::move(summary));
   }
   CsvTable table;
@@ -203,6 +215,7 @@ CsvTable sweep_results(const SweepPlan& plan, const std::string& sweep_dir,
   table.header.insert(table.header.end(), metric_names.begin(), metric_names.end());
   for (const char* column : {"sim_time_s", "steps"}) table.header.push_back(column);
   for (const std::string& column : wall_clock_columns()) table.header.push_back(column);
+  table.header.insert(table.header.end(), wall_metric_names.begin(), wall_metric_names.end());
   for (const auto& [index, summary] : complete) {
     const SweepRun& run = plan.runs[index];
     std::vector<std::string> row = {run.id, std::to_string(run.index),
@@ -216,6 +229,8 @@ CsvTable sweep_results(const SweepPlan& plan, const std::string& sweep_dir,
       row.push_back(cell_text(summary.value(column, nlohmann::json())));
     for (const std::string& column : wall_clock_columns())
       row.push_back(cell_text(summary.value(column, nlohmann::json())));
+    for (const std::string& name : wall_metric_names)
+      row.push_back(metrics.contains(name) ? cell_text(metrics[name]) : "");
     table.rows.push_back(std::move(row));
   }
   return table;

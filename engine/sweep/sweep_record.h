@@ -25,12 +25,21 @@ void write_sweep_manifest(const SweepPlan& plan, const std::string& sweep_dir);
 SweepPlan read_sweep_manifest(const std::string& sweep_dir);
 
 /// The results table of the complete runs among `runs`: run_id, index, seed, one column per
-/// axis, status, every summary metric (sorted by name), sim_time_s, steps, then the wall-clock
-/// columns wall_time_s and real_time_factor. Rows follow the run index.
+/// axis, status, every deterministic summary metric (sorted by name), sim_time_s, steps, then the
+/// wall-clock columns wall_time_s and real_time_factor and the wall-clock metrics (names ending
+/// in "_wall_ms", sorted). Rows follow the run index.
 CsvTable sweep_results(const SweepPlan& plan, const std::string& sweep_dir,
                        const std::vector<std::size_t>& runs);
 
-/// Names of the results columns that hold wall-clock measurements (not deterministic).
+/// Names of the results columns that hold wall-clock measurements (not deterministic), besides
+/// the metrics that is_wall_clock_metric names.
 const std::vector<std::string>& wall_clock_columns();
+
+/// True for a summary metric measured on the wall clock (its name ends in "_wall_ms", e.g. a
+/// pipeline's run time per frame): not deterministic, kept apart in results.csv.
+bool is_wall_clock_metric(const std::string& name);
+
+/// True for any results column holding a wall-clock measurement (either kind above).
+bool is_wall_clock_column(const std::string& name);
 
 }  // namespace vtr

@@ -105,10 +105,15 @@ TEST(Report, SweepReportHasHeatMapErrorPlotsAndSortableTable) {
                             &out),
             0)
       << out;
-  for (const char* figure : {"success_heat_map", "error_vs_axis_0", "error_vs_axis_1"})
+  for (const char* figure :
+       {"success_heat_map", "error_heat_map", "error_vs_axis_0", "error_vs_axis_1"})
     for (const char* ext : {".png", ".svg"})
       EXPECT_TRUE(fs::exists(dir + "/s/report/" + figure + ext)) << figure << ext;
   const std::string html = test::read_file(dir + "/s/report.html");
+  // The error metric's own heat map (small errors green) beside the success map.
+  EXPECT_NE(html.find("Mean center_error_px_mean over sensors.lidar.noise.range_sigma_m and "
+                      "sensors.lidar.fov_deg"),
+            std::string::npos);
   // Every cell of the 2 x 2 map holds two seeds, all with status ok.
   const std::regex full_cell("<tr><td>[^<]*</td><td>[^<]*</td><td>2</td><td>1</td>");
   EXPECT_EQ(std::distance(std::sregex_iterator(html.begin(), html.end(), full_cell),

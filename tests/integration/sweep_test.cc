@@ -42,9 +42,8 @@ std::string write_sweep(const std::string& dir, double duration_s,
 // results.csv without the wall-clock columns.
 CsvTable deterministic_part(const std::string& path) {
   CsvTable table = read_csv_file(path);
-  for (const std::string& column : wall_clock_columns()) {
-    const int c = table.column_index(column);
-    if (c < 0) continue;
+  for (int c = static_cast<int>(table.header.size()) - 1; c >= 0; --c) {
+    if (!is_wall_clock_column(table.header[c])) continue;
     table.header.erase(table.header.begin() + c);
     for (auto& row : table.rows) row.erase(row.begin() + c);
   }

@@ -227,6 +227,53 @@ TEST(CloudRegistration, FastGlobalRegistrationOfASparseNoisyCloudReportsNoRegist
   EXPECT_THROW(register_fgr(reference_R, sensed_S, bad), std::invalid_argument);
 }
 
+// A prepared target (its normals fitted once) registers like the unprepared call, to the bit, and
+// recovers the known pose; point-to-plane without normals is refused.
+TEST(PreparedCloud, IcpAgainstAPreparedTargetIsTheUnpreparedIcp) {
+  const Mesh m = l_shape();
+  const auto reference_R = sample_mesh_surface(m.vertices, m.triangles, 4000, 1);
+  const auto sensed_S =
+      transformed(true_X_SR(), sample_mesh_surface(m.vertices, m.triangles, 40000, 2));
+  for (const bool plane : {false, true}) {
+    IcpParams p;
+    p.point_to_plane = plane;
+    const PreparedCloud target =
+        plane ? PreparedCloud::with_knn_normals(sensed_S, 20) : PreparedCloud(sensed_S);
+    EXPECT_EQ(target.has_normals(), plane);
+    EXPECT_FALSE(target.has_features());
+    EXPECT_EQ(target.points(), sensed_S);
+    const IcpResult prepared = register_icp(reference_R, target, initial_X_SR(), p);
+    const IcpResult direct = register_reference_to_sensed(reference_R, sensed_S, initial_X_SR(), p);
+    EXPECT_TRUE(same_bits(prepared, direct)) << (plane ? "point-to-plane" : "point-to-point");
+    EXPECT_LT(translation_error_m(prepared.X_SR, true_X_SR()), 1e-3);
+    // The same target reused: the same bits again.
+    EXPECT_TRUE(same_bits(register_icp(reference_R, target, initial_X_SR(), p), prepared));
+  }
+  IcpParams plane;
+  plane.point_to_plane = true;
+  EXPECT_THROW(register_icp(reference_R, PreparedCloud(sensed_S), initial_X_SR(), plane),
+               std::invalid_argument);
+  EXPECT_THROW(PreparedCloud::with_knn_normals(sensed_S, 2), std::invalid_argument);
+}
+
+TEST(PreparedCloud, FgrWithAPreparedReferenceIsTheUnpreparedFgr) {
+  const Mesh m = l_shape();
+  const auto reference_R = sample_mesh_surface(m.vertices, m.triangles, 4000, 1);
+  const auto sensed_S = transformed(true_X_SR(), reference_R);
+  const PreparedCloud prepared = PreparedCloud::with_fpfh(reference_R, dense_fgr_params());
+  EXPECT_TRUE(prepared.has_normals());
+  EXPECT_TRUE(prepared.has_features());
+  const FgrResult a = register_fgr(prepared, sensed_S, dense_fgr_params());
+  const FgrResult b = register_fgr(reference_R, sensed_S, dense_fgr_params());
+  EXPECT_TRUE(a.registered);
+  EXPECT_EQ(a.registered, b.registered);
+  EXPECT_EQ(a.correspondences, b.correspondences);
+  EXPECT_EQ(std::memcmp(a.X_SR.matrix().data(), b.X_SR.matrix().data(), 16 * sizeof(double)), 0);
+  EXPECT_LT(translation_error_m(a.X_SR, true_X_SR()), 1e-3);
+  EXPECT_THROW(register_fgr(PreparedCloud(reference_R), sensed_S, dense_fgr_params()),
+               std::invalid_argument);
+}
+
 TEST(SampleMeshSurface, DeterministicForASeed) {
   const Mesh m = l_shape();
   const auto a = sample_mesh_surface(m.vertices, m.triangles, 1000, 42);

@@ -45,6 +45,14 @@ struct Pipeline {
     lidar_ideal_stage(img, geometry, params, materials, extinction_per_m, amplitude, truth);
     lidar_detection_stage(amplitude, params, defects, rng, truth, frame);
   }
+  // As FlashLidarSensor::capture: frame `sequence` of sensor "lidar" in the run seeded `seed`,
+  // with its LUT bias. Returns the bias the detection stage applied.
+  double run_with_lut_bias(const IdealRangeImage& img, const std::vector<LidarMaterial>& materials,
+                           RandomStream& rng, std::uint64_t seed, std::uint64_t sequence) {
+    lidar_ideal_stage(img, geometry, params, materials, 0.0, amplitude, truth);
+    const double bias = lidar_lut_bias_m(params.noise, seed, "lidar", sequence);
+    return lidar_detection_stage(amplitude, params, defects, rng, truth, frame, bias);
+  }
 };
 
 FlashLidarParams quiet_params() {
@@ -276,6 +284,128 @@ TEST(FlashLidarModel, DistortedGeometrySamplesTheUndistortedRay) {
   const double r2 = xr * xr + yr * yr;
   EXPECT_NEAR(xr * (1 + p.k1 * r2), xd, 0.6 / g.render.fx);
   EXPECT_NEAR(yr * (1 + p.k1 * r2), yd, 0.6 / g.render.fy);
+}
+
+// Seed 002 Sec. 4.5: the generalised LUT leaves an offset that differs from test to test. With
+// every other noise term off, each frame's returns all carry the same bias b, and across 2000
+// frames b has the configured mean and standard deviation.
+TEST(FlashLidarModel, LutBiasIsOneDrawPerFrameWithTheConfiguredMeanAndSigma) {
+  FlashLidarParams p = quiet_params();
+  p.width = p.height = 16;
+  p.noise.lut_bias.enabled = true;
+  p.noise.lut_bias.mean_m = -0.318;
+  p.noise.lut_bias.sigma_m = 0.157;
+  Pipeline pipe(p);
+  RandomStream rng(5, "sensor/lidar/noise");
+  const float range = 10.0f;
+  const IdealRangeImage img = flat_render(16, 16, range);
+  const int frames = 2000;
+  double sum = 0, sum2 = 0;
+  for (int k = 0; k < frames; ++k) {
+    const auto sequence = static_cast<std::uint64_t>(k);
+    const double applied = pipe.run_with_lut_bias(img, {kDiffuse}, rng, 5, sequence);
+    EXPECT_EQ(applied, lidar_lut_bias_m(p.noise, 5, "lidar", sequence));  // pure, recomputable
+    const float first = pipe.frame.range_m[0];
+    for (std::size_t i = 0; i < pipe.frame.size(); ++i) {
+      ASSERT_TRUE(pipe.frame.is_valid(i));
+      ASSERT_EQ(pipe.frame.range_m[i], first) << "frame " << k << " pixel " << i;  // one b
+    }
+    const double error = static_cast<double>(first) - range;
+    ASSERT_NEAR(error, applied, 2e-6);  // float range
+    sum += error;
+    sum2 += error * error;
+  }
+  const double n = frames;
+  const double mean = sum / n;
+  const double sd = std::sqrt((sum2 - n * mean * mean) / (n - 1));
+  RecordProperty("lut_bias_mean_m", std::to_string(mean));
+  RecordProperty("lut_bias_sd_m", std::to_string(sd));
+  EXPECT_NEAR(mean, -0.318, 4.0 * 0.157 / std::sqrt(n));           // 4 standard errors, 0.014 m
+  EXPECT_NEAR(sd, 0.157, 4.0 * 0.157 / std::sqrt(2.0 * (n - 1)));  // 4 standard errors, 0.010 m
+  // Frames differ: the bias is redrawn every frame, and other seeds or sensors get other streams.
+  EXPECT_NE(lidar_lut_bias_m(p.noise, 5, "lidar", 0), lidar_lut_bias_m(p.noise, 5, "lidar", 1));
+  EXPECT_NE(lidar_lut_bias_m(p.noise, 5, "lidar", 0), lidar_lut_bias_m(p.noise, 6, "lidar", 0));
+  EXPECT_NE(lidar_lut_bias_m(p.noise, 5, "lidar", 0), lidar_lut_bias_m(p.noise, 5, "other", 0));
+  EXPECT_EQ(lidar_lut_bias_stream_name("lidar", 12), "sensor/lidar/lut_bias/12");
+}
+
+// Disabled (the default) the frame is bit for bit the frame of the model without the bias, and
+// enabled it shifts every return by b without touching the noise stream's draws.
+TEST(FlashLidarModel, LutBiasDisabledIsBitExactAndEnabledLeavesTheNoiseStreamAlone) {
+  FlashLidarParams p = flash_lidar_preset("peregrine_32x128");  // full noise, quantised
+  p.noise.hot_pixel_fraction = 0.01;
+  p.noise.dropout_probability = 0.02;
+  ASSERT_FALSE(p.noise.lut_bias.enabled);
+  const IdealRangeImage img = flat_render(128, 32, 12.0f, 0.8f);
+  auto frames = [&](const FlashLidarParams& params, bool with_bias) {
+    Pipeline pipe(params, 3);
+    RandomStream rng(3, "sensor/lidar/noise");
+    std::vector<FlashLidarFrame> out;
+    for (std::uint64_t k = 0; k < 3; ++k) {
+      if (with_bias)
+        pipe.run_with_lut_bias(img, {kDiffuse}, rng, 3, k);
+      else
+        pipe.run(img, {kDiffuse}, rng);  // the model as it was, no bias argument
+      out.push_back(pipe.frame);
+    }
+    return out;
+  };
+  const auto expect_same_bytes = [](const std::vector<FlashLidarFrame>& a,
+                                    const std::vector<FlashLidarFrame>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(0, std::memcmp(a[k].range_m.data(), b[k].range_m.data(),
+                               a[k].range_m.size() * sizeof(float)))
+          << "frame " << k;
+      EXPECT_EQ(a[k].flags, b[k].flags);
+      EXPECT_EQ(a[k].intensity_counts, b[k].intensity_counts);
+    }
+  };
+  const auto old_frames = frames(p, false);
+  // Disabled with other numbers in mean_m / sigma_m: still exactly the old frames.
+  FlashLidarParams disabled = p;
+  disabled.noise.lut_bias.mean_m = 0.7;
+  disabled.noise.lut_bias.sigma_m = 0.3;
+  EXPECT_EQ(lidar_lut_bias_m(disabled.noise, 3, "lidar", 0), 0.0);
+  expect_same_bytes(old_frames, frames(disabled, true));
+  // noise.enabled = false (the ideal frame) turns the bias off too, even if passed in.
+  FlashLidarParams ideal = p;
+  ideal.noise.enabled = false;
+  ideal.noise.lut_bias.enabled = true;
+  EXPECT_EQ(lidar_lut_bias_m(ideal.noise, 3, "lidar", 0), 0.0);
+  expect_same_bytes(frames(ideal, false), frames(ideal, true));
+  {
+    Pipeline pipe(ideal, 3);
+    RandomStream rng(3, "sensor/lidar/noise");
+    lidar_ideal_stage(img, pipe.geometry, ideal, {kDiffuse}, 0.0, pipe.amplitude, pipe.truth);
+    EXPECT_EQ(0.0, lidar_detection_stage(pipe.amplitude, ideal, pipe.defects, rng, pipe.truth,
+                                         pipe.frame, 0.5));
+    EXPECT_EQ(pipe.frame.range_m[0], 12.0f);
+  }
+  // Enabled, unquantised: every non-hot return moves by exactly this frame's b; flags,
+  // intensities and hot pixels' random ranges are those of the run without the bias.
+  FlashLidarParams unquantised = p;
+  unquantised.noise.quantization_m = 0.0;
+  const auto plain = frames(unquantised, false);
+  unquantised.noise.lut_bias.enabled = true;
+  const auto biased = frames(unquantised, true);
+  Pipeline defects(unquantised, 3);
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    const double b = lidar_lut_bias_m(unquantised.noise, 3, "lidar", k);
+    EXPECT_EQ(plain[k].flags, biased[k].flags);
+    EXPECT_EQ(plain[k].intensity_counts, biased[k].intensity_counts);
+    std::size_t shifted = 0;
+    for (std::size_t i = 0; i < plain[k].size(); ++i) {
+      if (!plain[k].is_valid(i)) continue;
+      if (defects.defects.hot[i]) {
+        EXPECT_EQ(plain[k].range_m[i], biased[k].range_m[i]);
+        continue;
+      }
+      ASSERT_NEAR(biased[k].range_m[i] - plain[k].range_m[i], b, 4e-6) << k << " " << i;
+      ++shifted;
+    }
+    EXPECT_GT(shifted, plain[k].size() / 2);
+  }
 }
 
 }  // namespace flash_lidar_model_test

@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "engine/runner.h"
+#include "interfaces/peregrine_codec.h"
+#include "sensors/flash_lidar_model.h"
 #include "sensors/lidar_frame_io.h"
 #include "tests/test_support.h"
 
@@ -114,6 +116,100 @@ TEST(FlashLidarSensor, RecordsFramesThatMatchThePlateGeometry) {
   EXPECT_EQ(n, 3);
   const std::string pcd = test::read_file(frames + "000000.pcd");
   EXPECT_NE(pcd.find("POINTS 4096\n"), std::string::npos);  // every pixel sees the plate
+}
+
+// noise.lut_bias inside a run: every return of frame k is the ideal range plus
+// lidar_lut_bias_m(noise, seed, "lidar", k) (seed 002 Sec. 4.5), all other noise terms off.
+TEST(FlashLidarSensor, LutBiasShiftsEachRecordedFrameByItsOwnDraw) {
+  ScenarioOverrides o;
+  o.set = {
+      "sensors.lidar.noise={range_sigma_m: 0, range_sigma_per_m: 0, range_walk: {enabled: "
+      "false}, quantization_m: 0, dead_pixel_fraction: 0, gain_nonuniformity: 0, "
+      "lut_bias: {enabled: true}}"};
+  const Scenario scenario = test::load_text(kPlateScenario, o);
+  const FlashLidarParams& p = scenario.sensors.at(0).params.get<FlashLidarParams>();
+  ASSERT_TRUE(p.noise.enabled && p.noise.lut_bias.enabled);
+  std::string dir;
+  const RunSummary summary = test::run_in_temp_dir(scenario, "lidar-lut-bias", &dir);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  std::vector<double> biases;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    std::vector<float> range;
+    int rows = 0, cols = 0;
+    ASSERT_TRUE(parse_npy_float32(
+        test::read_file(dir + "/frames/lidar/00000" + std::to_string(k) + "_range.npy"), range,
+        rows, cols));
+    const PinholeCamera k_sensor = make_flash_lidar_geometry(p).sensor;
+    const double b = lidar_lut_bias_m(p.noise, scenario.seed, "lidar", k);
+    biases.push_back(b);
+    double worst = 0.0;
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const double x = (c + 0.5 - k_sensor.cx) / k_sensor.fx;
+        const double y = (r + 0.5 - k_sensor.cy) / k_sensor.fy;
+        const double expected = 11.94 * std::sqrt(1 + x * x + y * y) + b;
+        const float measured = range[static_cast<std::size_t>(r) * cols + c];
+        ASSERT_TRUE(std::isfinite(measured)) << r << "," << c;
+        worst = std::max(worst, std::abs(measured - expected));
+      }
+    }
+    EXPECT_LT(worst, 0.001) << "frame " << k << " bias " << b;
+  }
+  EXPECT_NE(biases[0], biases[1]);
+  EXPECT_NE(biases[1], biases[2]);
+}
+
+// record_udp: each recorded frame's Peregrine UDP payloads, one Base64 line each, reassemble
+// (interfaces/peregrine_codec.h) into the recorded ranges to the codec's 2^-6 ft quantum.
+TEST(FlashLidarSensor, RecordsTheUdpPayloadsThatReassembleIntoTheFrame) {
+  ScenarioOverrides o;
+  o.set = {"sensors.lidar.record_udp=true"};
+  std::string dir;
+  const RunSummary summary =
+      test::run_in_temp_dir(test::load_text(kPlateScenario, o), "lidar-udp", &dir);
+  ASSERT_EQ(summary.outcome, "ok") << summary.message;
+  const std::string text = test::read_file(dir + "/frames/lidar/000001_udp.b64");
+  std::vector<std::string> lines;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    ASSERT_NE(end, std::string::npos);
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  ASSERT_EQ(lines.size(), 11u);  // seed 002: a frame is 11 packets
+  // Decoding with the library the encoder does not use: an independent Base64 decoder.
+  const auto decode = [](const std::string& b64) {
+    static const std::string alphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned buffer = 0;
+    int bits = 0;
+    for (const char c : b64) {
+      if (c == '=') break;
+      buffer = (buffer << 6) | static_cast<unsigned>(alphabet.find(c));
+      bits += 6;
+      if (bits >= 8) {
+        bits -= 8;
+        out.push_back(static_cast<char>((buffer >> bits) & 0xff));
+      }
+    }
+    return out;
+  };
+  PeregrineFrameAssembler assembler(PeregrineStreamConfig{});
+  for (const std::string& line : lines) EXPECT_EQ(assembler.accept(decode(line)), "");
+  ASSERT_TRUE(assembler.complete());
+  const FlashLidarFrame udp = assembler.frame();
+  std::vector<float> range;
+  int rows = 0, cols = 0;
+  ASSERT_TRUE(parse_npy_float32(test::read_file(dir + "/frames/lidar/000001_range.npy"), range,
+                                rows, cols));
+  ASSERT_EQ(udp.range_m.size(), range.size());
+  for (std::size_t i = 0; i < range.size(); ++i)
+    ASSERT_NEAR(udp.range_m[i], range[i], 0.3048 / 128 + 1e-6) << i;
+  // Off by default: no payload file.
+  std::string plain;
+  test::run_in_temp_dir(test::load_text(kPlateScenario), "lidar-no-udp", &plain);
+  EXPECT_FALSE(fs::exists(plain + "/frames/lidar/000001_udp.b64"));
 }
 
 TEST(FlashLidarSensor, SameSeedSameFrameBytesOtherSeedOtherNoise) {

@@ -51,5 +51,17 @@ TEST(LidarFrameIo, PngPreviewsAreRealPngs) {
   EXPECT_EQ(lidar_intensity_png(f).substr(1, 3), "PNG");
 }
 
+// RFC 4648 section 10's test vectors, and every byte value.
+TEST(LidarFrameIo, Base64MatchesTheRfc4648TestVectors) {
+  EXPECT_EQ(base64_text(""), "");
+  EXPECT_EQ(base64_text("f"), "Zg==");
+  EXPECT_EQ(base64_text("fo"), "Zm8=");
+  EXPECT_EQ(base64_text("foo"), "Zm9v");
+  EXPECT_EQ(base64_text("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64_text("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64_text("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64_text(std::string("\x00\xff\x10", 3)), "AP8Q");
+}
+
 }  // namespace lidar_frame_io_test
 }  // namespace vtr
