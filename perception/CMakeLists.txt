@@ -27,7 +27,12 @@ vtr_library(vtr_perception circle_fit.cc drogue_centre.cc lidar_point_cloud.cc
   range_median_filter.cc cloud_filters.cc registration_mse.cc receiver_registration.cc
   # seed 004 Sec. 2: red markers, Kuhn-Munkres, binocular LHM, the marker pose tracker
   hungarian_assignment.cc lhm_pose.cc marker_detection.cc marker_matching.cc
-  marker_pose_tracker.cc)
+  marker_pose_tracker.cc
+  # seed 001 Sec. IV-C: RealSense depth post-processing (issue 20)
+  depth_decimation.cc depth_spatial_filter.cc depth_temporal_filter.cc depth_hole_filling.cc
+  # seed 001 Eq. 10-13: constant-acceleration Kalman filter (issue 20)
+  constant_acceleration_kalman.cc
+  )
 # opencv_core is public: the stereo headers take and return cv::Mat.
 target_link_libraries(vtr_perception PUBLIC vtr_interfaces Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc opencv_calib3d opencv_features2d Open3D::Open3D ${VTR_GOMP_LIBRARY})

@@ -435,3 +435,10 @@ vtr_test(boom_lidar_registration_test pipelines/boom_lidar_registration_test.cc
 vtr_test(entity_surface_test pipelines/entity_surface_test.cc LIBS vtr_test_support)
 vtr_test(registration_figures_test engine/report/registration_figures_test.cc
          LIBS vtr_test_support vtr_report)
+vtr_test(constant_acceleration_kalman_test perception/constant_acceleration_kalman_test.cc LIBS vtr_perception)
+vtr_test(adaptor_pose_metrics_test pipelines/adaptor_pose_metrics_test.cc LIBS vtr_pipelines)
+# seed 001 Sec. IV-C: RealSense depth post-processing (issue 20)
+vtr_test(depth_decimation_test perception/depth_decimation_test.cc LIBS vtr_perception)
+vtr_test(depth_spatial_filter_test perception/depth_spatial_filter_test.cc LIBS vtr_perception)
+vtr_test(depth_temporal_filter_test perception/depth_temporal_filter_test.cc LIBS vtr_perception)
+vtr_test(depth_hole_filling_test perception/depth_hole_filling_test.cc LIBS vtr_perception)
