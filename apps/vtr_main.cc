@@ -1,6 +1,7 @@
 // `vtr`: the command-line front end of the virtual test range.
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -31,9 +32,13 @@ extern "C" void request_stop(int) {
 int main(int argc, char** argv) {
   // SIGINT, SIGTERM and SIGHUP (a closed terminal) all end the work cleanly: read between physics
   // steps, and at interruption points while loading and validating (exit 130, nothing written).
+  // Under `nohup` SIGHUP arrives ignored, and it stays so: the user asked the run to outlive its
+  // terminal. (Decided before SIGTERM's handler goes in: tests wait for that one.)
+  struct sigaction inherited_hup {};
+  if (::sigaction(SIGHUP, nullptr, &inherited_hup) != 0 || inherited_hup.sa_handler != SIG_IGN)
+    std::signal(SIGHUP, request_stop);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::signal(SIGHUP, request_stop);
   // A reader that goes away (`vtr run ... | head -c1`) must not kill the run: writes to stdout
   // then fail with EPIPE, and every file of the run is still completed.
   std::signal(SIGPIPE, SIG_IGN);

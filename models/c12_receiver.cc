@@ -45,7 +45,7 @@ void visit_params(ParamVisitor& v, C12ReceiverParams& p) {
       .at_least(0);
   v.number("stop_spacing_m", p.stop_spacing_m, "m",
            "stops: reference points every this much travel along each leg, from its start "
-           "(closer than 1e-9 m to the leg's end: merged with it)")
+           "(closer than 1e-9 m to the leg's end: merged with it; at most 10000 stops per leg)")
       .above(0);
   v.number("yaw_amplitude_deg", p.yaw_amplitude_deg, "deg",
            "yawing: weave amplitude about the IMU relative to the tanker's attitude (2 = seed "

@@ -19,6 +19,7 @@
 #include "pipelines/estimate_log.h"
 #include "pipelines/pipeline_config.h"
 #include "pipelines/pose_error.h"
+#include "sensors/flash_lidar_params.h"
 
 namespace vtr {
 
@@ -27,6 +28,16 @@ void visit_params(ParamVisitor& v, BoomLidarRegistrationParams& p) {
            "the flash LiDAR on the tanker (seed 002: the Peregrine at the boom position)");
   v.entity("receiver", p.receiver, {}, "the receiver whose pose is estimated");
   v.entity("tanker", p.tanker, {}, "the body carrying the LiDAR (the receiver flies its attitude)");
+  v.require(p.receiver != p.tanker, "tanker", "must differ from receiver");
+  if (v.parsing()) {
+    for (const SensorSpec& sensor : v.scenario()->sensors) {
+      if (sensor.name != p.sensor || !sensor.params.holds<FlashLidarParams>()) continue;
+      const std::string& mount = sensor.params.get<FlashLidarParams>().mount_entity;
+      v.require(mount == p.tanker || mount.rfind(p.tanker + "/", 0) == 0, "tanker",
+                "sensor '" + p.sensor + "' rides on '" + mount + "', not on tanker '" + p.tanker +
+                    "' (the LiDAR is the tanker's)");
+    }
+  }
   v.vector3("imu_xyz_m", p.imu_xyz_m, "m",
             "receiver IMU point in its body frame: errors are "
             "measured there");
@@ -93,6 +104,10 @@ void visit_params(ParamVisitor& v, BoomLidarRegistrationParams& p) {
     v.vector3("half_extent_m", c.box_half_extent_m, "m",
               "half sides along the receiver's expected axes, around its body origin");
     v.require(c.box_half_extent_m.minCoeff() > 0, "half_extent_m", "every side must be > 0");
+    v.flag("oracle", p.oracle_box,
+           "centre the box, and start ICP, on the receiver's true pose every frame: an oracle "
+           "that separates registration from tracking (FGR's box otherwise never leaves "
+           "expected_xyz_m, since it follows FGR's own registrations)");
   });
   v.number("voxel_m", c.voxel_m, "m", "voxel edge of the thinned clouds (seed 002 Sec. 3.6)")
       .above(0);
@@ -151,8 +166,10 @@ void visit_params(ParamVisitor& v, BoomLidarRegistrationParams& p) {
 }
 
 std::string range_bin_name(double range_m, double bin_m) {
-  const double lo = std::floor(range_m / bin_m) * bin_m;
-  return "range_" + format_number(lo) + "_" + format_number(lo + bin_m) + "m";
+  const double k = std::floor(range_m / bin_m);
+  // Edges rounded to micrometres, so that 0.1 m bins read 16.4_16.5, not 16.400000000000002.
+  const auto edge = [&](double n) { return format_number(std::round(n * bin_m * 1e6) / 1e6); };
+  return "range_" + edge(k) + "_" + edge(k + 1) + "m";
 }
 
 std::optional<double> receiver_approach_end_s(const EntitySpec& receiver) {
@@ -222,9 +239,11 @@ class BoomLidarRegistrationPipeline final : public SimPipeline {
     const std::vector<Eigen::Vector3d> reference = entity_surface_points(
         world, params_.receiver, receiver_, static_cast<std::size_t>(params_.reference_points),
         reference_stream.next_u64(), who());
+    ReceiverRegistrationParams chain = params_.chain;
+    if (params_.oracle_box) chain.follow_estimate = false;  // the box is the truth every frame
     for (const std::string& method : params_.methods) {
       try {
-        trackers_.emplace_back(*registration_method_from_name(method), params_.chain, reference);
+        trackers_.emplace_back(*registration_method_from_name(method), chain, reference);
       } catch (const std::invalid_argument& e) {
         throw RunFailure(who() + ": " + e.what());
       }
@@ -317,8 +336,9 @@ class BoomLidarRegistrationPipeline final : public SimPipeline {
     const double range = (p_imu_true_W - X_WS.translation()).norm();
     const Eigen::Vector3d p_imu_true_T = X_TW * p_imu_true_W;
     const std::string bin = range_bin_name(range, params_.range_bin_m);
+    const Eigen::Isometry3d X_SR_box = params_.oracle_box ? X_SW * X_WR_true : X_SR_expected;
     for (std::size_t k = 0; k < trackers_.size(); ++k) {
-      const ReceiverRegistrationResult r = trackers_[k].register_frame(frame, X_SR_expected);
+      const ReceiverRegistrationResult r = trackers_[k].register_frame(frame, X_SR_box);
       MethodStats& total = totals_[k];
       MethodStats& binned = bins_[k][bin];
       ++total.frames, ++binned.frames;

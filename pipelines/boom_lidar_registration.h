@@ -2,10 +2,11 @@
 // position sees the receiver; every frame goes through the registration chain of
 // perception/receiver_registration.h once per selected method (each method keeps its own track),
 // and each result is scored against truth at the receiver's IMU. Writes estimates.csv (a row per
-// frame and method), registration_timing.csv (wall-clock run time per frame and method: not
-// deterministic), registration_clouds.csv (the sensed cloud and the registered reference of the
-// frame nearest cloud_figure_range_m, for the report's top and side views) and summary.json
-// metrics per method, overall and in range bins (METHOD_registered_fraction,
+// frame and method; mse_m2 also where a frame has no registration: Algorithm 1 at the seed pose,
+// the box's, when it holds sensed voxels), registration_timing.csv (wall-clock run time per frame
+// and method: not deterministic), registration_clouds.csv (the sensed cloud and the registered
+// reference of the frame nearest cloud_figure_range_m, for the report's top and side views) and
+// summary.json metrics per method, overall and in range bins (METHOD_registered_fraction,
 // METHOD_range_15_20m_position_error_m_mean, ...; the first method's also without the METHOD_
 // prefix, so that a sweep over `methods` compares one metric).
 #pragma once
@@ -39,6 +40,9 @@ struct BoomLidarRegistrationParams {
   /// pseudo_receiver), so that the range bins count only frames of the approach.
   bool end_with_approach = true;
   ReceiverRegistrationParams chain;  ///< median, box, voxel, ICP and FGR settings
+  /// The box and ICP's start at the receiver's true pose every frame (an oracle, to study the
+  /// registration apart from the tracking).
+  bool oracle_box = false;
 };
 
 /// Every key of the pipeline item (besides name and type) with unit, default, bounds and doc.

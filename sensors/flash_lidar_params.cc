@@ -68,7 +68,8 @@ void visit_noise(ParamVisitor& v, LidarNoiseParams& n) {
           [&] {
             v.flag("enabled", n.lut_bias.enabled, "draw and apply the per-frame bias");
             v.number("mean_m", n.lut_bias.mean_m, "m",
-                     "mean bias (seed 002: 11.11, 11.95, 11.01 ft at 12.4 ft -> -1.043 ft)");
+                     "mean bias (seed 002: 11.11, 11.95, 11.01 ft at 12.4 ft -> -1.043 ft)")
+                .within(-10, 10);
             v.number("sigma_m", n.lut_bias.sigma_m, "m",
                      "standard deviation of the bias across frames (seed 002: 0.516 ft)")
                 .at_least(0);

@@ -44,7 +44,8 @@ set(vtr_release_only_boom_lidar_registration_test
     # BoomLidar.SameSeedSameOutputsAndTheReportDrawsTheFigures: the same pipeline, scenario and
     # report for 3 s (the full approaches take minutes under ASan)
     BoomLidar.MeasuredPeregrineReproducesSeed002AndAnIdealCameraDoesBetterAtEveryRange
-    BoomLidar.GroundCartsNoiseAndLutBiasCostDecimetres)
+    BoomLidar.GroundCartsNoiseAndLutBiasCostDecimetres
+    BoomLidar.FgrRegistersNoFrameEvenWithTheBoxOnTheReceiver)
 set(vtr_release_only_marker_matching_test
     # MarkerMatching.FirstFrameWithMissingMarkerAndClutter: the same first-frame search, harder
     MarkerMatching.FirstFrameFromLayoutAlone)

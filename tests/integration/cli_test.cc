@@ -291,6 +291,35 @@ TEST(Cli, SighupEndsARunLikeSigterm) {
   EXPECT_TRUE(fs::exists(dir + "/run/truth.csv"));
 }
 
+// `nohup vtr run ...`: SIGHUP arrives ignored and must stay ignored; the run completes.
+TEST(Cli, AnIgnoredSighupStaysIgnored) {
+  const std::string dir = test::make_temp_dir("cli-nohup");
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  ::signal(SIGHUP, SIG_IGN);  // inherited by the child, as nohup does (restored below)
+  std::vector<std::string> argv_text = {kVtr,           "run",   "falling_bodies", "--set",
+                                        "duration_s=1", "--out", dir + "/run"};
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kVtr.c_str(), &actions, &attr, argv.data(), environ);
+  ::signal(SIGHUP, SIG_DFL);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  ASSERT_EQ(rc, 0);
+  // vtr decides about SIGHUP before it installs SIGTERM's handler: then send the hang-up.
+  ASSERT_TRUE(wait_for_handler(pid, SIGTERM));
+  ::kill(pid, SIGHUP);
+  EXPECT_EQ(wait_exit_code(pid), 0);
+  const auto summary = nlohmann::json::parse(test::read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(summary["outcome"], "ok");
+}
+
 TEST(Cli, AReaderThatGoesAwayDoesNotKillTheRun) {
   // `true` exits at once, so vtr's one line on stdout meets a closed pipe (SIGPIPE, or EPIPE
   // when it is ignored): the run still ends normally with every file complete.

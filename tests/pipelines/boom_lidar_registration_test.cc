@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -43,6 +44,7 @@ TEST(RangeBinName, FiveMetreBinsByTheirLowerEdge) {
   EXPECT_EQ(range_bin_name(20.0, 5.0), "range_20_25m");
   EXPECT_EQ(range_bin_name(3.78, 1.0), "range_3_4m");
   EXPECT_EQ(range_bin_name(0.2, 0.5), "range_0_0.5m");
+  EXPECT_EQ(range_bin_name(16.45, 0.1), "range_16.4_16.5m");  // not 16.400000000000002
 }
 
 TEST(BoomLidar, MeasuredPeregrineReproducesSeed002AndAnIdealCameraDoesBetterAtEveryRange) {
@@ -100,6 +102,27 @@ TEST(BoomLidar, MeasuredPeregrineReproducesSeed002AndAnIdealCameraDoesBetterAtEv
     EXPECT_LT(metric(i.metrics, key), 0.5 * metric(m, key));
     EXPECT_LT(metric(i.metrics, key), 0.1);
   }
+}
+
+// FGR's own box never leaves expected_xyz_m (it follows FGR's registrations, and there are none),
+// so beyond 25 m the box above holds no voxels. With the oracle box, centred on the receiver every
+// frame, FGR sees hundreds of voxels at every range and still registers none (Sec. 4.3).
+TEST(BoomLidar, FgrRegistersNoFrameEvenWithTheBoxOnTheReceiver) {
+  ScenarioOverrides o;
+  o.set = {"pipelines.registration.methods=fgr", "pipelines.registration.box.oracle=true"};
+  std::string dir;
+  const RunSummary r = run_shipped("boom_lidar_approach.yaml", o, "fgr-oracle", &dir);
+  ASSERT_EQ(r.outcome, "ok") << r.message;
+  for (const char* bin : kBins) {
+    SCOPED_TRACE(bin);
+    EXPECT_LE(metric(r.metrics, std::string("fgr_") + bin + "_registered_fraction"), 0.05);
+  }
+  const CsvTable est = read_csv_file(dir + "/estimates.csv");
+  const std::vector<double> range = est.numbers("range_m"), voxels = est.numbers("voxel_points");
+  double fewest_beyond_25m = 1e9;
+  for (std::size_t i = 0; i < range.size(); ++i)
+    if (range[i] >= 25.0) fewest_beyond_25m = std::min(fewest_beyond_25m, voxels[i]);
+  EXPECT_GT(fewest_beyond_25m, 100.0);
 }
 
 // Seed 002's ground test with the generalised LUT's per-frame bias on: 15 ft -> 6 ft. The
@@ -176,6 +199,12 @@ TEST(BoomLidar, BadSettingsAreRefusedAtTheirKeys) {
   EXPECT_NE(box.find("half_extent_m"), std::string::npos) << box;
   const std::string voxel = error_of("pipelines.registration.voxel_m=0");
   EXPECT_NE(voxel.find("voxel_m"), std::string::npos) << voxel;
+  const std::string same = error_of("pipelines.registration.tanker=receiver");
+  EXPECT_NE(same.find("pipelines.registration.tanker"), std::string::npos) << same;
+  EXPECT_NE(same.find("must differ from receiver"), std::string::npos) << same;
+  const std::string mount = error_of("sensors.lidar.mount.entity=receiver/airframe");
+  EXPECT_NE(mount.find("rides on 'receiver/airframe', not on tanker 'tanker'"), std::string::npos)
+      << mount;
   // A single method may be given without a list.
   EXPECT_EQ(error_of("pipelines.registration.methods=fgr"), "");
 }
