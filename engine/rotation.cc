@@ -20,4 +20,12 @@ Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m,
   return X;
 }
 
+Eigen::Isometry3d pose_from_p_q_wxyz(const std::array<double, 3>& p_m,
+                                     const std::array<double, 4>& q_wxyz) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p_m[0], p_m[1], p_m[2]);
+  return X;
+}
+
 }  // namespace vtr

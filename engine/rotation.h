@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 
 namespace vtr {
 
@@ -23,5 +24,10 @@ Eigen::Quaterniond quaternion_from_rpy_deg(const Eigen::Vector3d& rpy_deg);
 /// Pose from a position (metres) and roll-pitch-yaw (degrees).
 Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m,
                                         const Eigen::Vector3d& rpy_deg);
+
+/// Pose from a position (metres) and a unit quaternion (w, x, y, z) as the sensor frames carry
+/// them (FlashLidarFrame / camera frames p_WS_m, q_WS_wxyz); the quaternion is used as given.
+Eigen::Isometry3d pose_from_p_q_wxyz(const std::array<double, 3>& p_m,
+                                     const std::array<double, 4>& q_wxyz);
 
 }  // namespace vtr

@@ -63,15 +63,27 @@ ReceiverRegistration::ReceiverRegistration(RegistrationMethod method,
     prepared_ = PreparedCloud(reference_R_);
 }
 
+std::vector<Eigen::Vector3d> receiver_frame_cloud(const FlashLidarFrame& frame, int median_kernel,
+                                                  LidarProjection projection) {
+  // Sec. 3.4: the median blur works on the range image, before the cloud (Eq. 4-7).
+  return median_kernel == 0
+             ? lidar_frame_to_points(frame, projection)
+             : lidar_frame_to_points(median_blur_range(frame, median_kernel), projection);
+}
+
 ReceiverRegistrationResult ReceiverRegistration::register_frame(
     const FlashLidarFrame& frame, const Eigen::Isometry3d& X_SR_expected) {
   const auto start = std::chrono::steady_clock::now();
-  // Sec. 3.4: the median blur works on the range image, before the cloud (Eq. 4-7).
-  const std::vector<Eigen::Vector3d> cloud_S =
-      params_.median_kernel == 0
-          ? lidar_frame_to_points(frame, params_.projection)
-          : lidar_frame_to_points(median_blur_range(frame, params_.median_kernel),
-                                  params_.projection);
+  ReceiverRegistrationResult result = register_cloud(
+      receiver_frame_cloud(frame, params_.median_kernel, params_.projection), X_SR_expected);
+  result.run_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+ReceiverRegistrationResult ReceiverRegistration::register_cloud(
+    const std::vector<Eigen::Vector3d>& cloud_S, const Eigen::Isometry3d& X_SR_expected) {
+  const auto start = std::chrono::steady_clock::now();
   // Sec. 3.5: the box around the expected receiver (the dynamic filter: around the last estimate),
   // turned to the expected attitude: the tanker's (Sec. 1.3).
   Eigen::Isometry3d box = X_SR_expected;

@@ -68,6 +68,12 @@ struct ReceiverRegistrationResult {
   double run_time_s = 0.0;  ///< wall-clock seconds of the whole chain (not deterministic)
 };
 
+/// Sec. 3.4 and Eq. 4-7: the frame's points in its optical frame, metres, after the median blur
+/// of the range image (kernel 0 = none, 3 or 5). The same for every method: a pipeline that runs
+/// several builds it once per frame. Throws std::invalid_argument for another kernel.
+std::vector<Eigen::Vector3d> receiver_frame_cloud(const FlashLidarFrame& frame, int median_kernel,
+                                                  LidarProjection projection);
+
 /// One method's receiver tracker.
 class ReceiverRegistration {
  public:
@@ -82,6 +88,10 @@ class ReceiverRegistration {
   /// (or on the last registration when following) and ICP starts from its rotation with the
   /// box's translation. Deterministic apart from run_time_s.
   ReceiverRegistrationResult register_frame(const FlashLidarFrame& frame,
+                                            const Eigen::Isometry3d& X_SR_expected);
+  /// register_frame on the frame's receiver_frame_cloud (built with this tracker's kernel and
+  /// projection); run_time_s then covers the box, voxels, registration and MSE only.
+  ReceiverRegistrationResult register_cloud(const std::vector<Eigen::Vector3d>& cloud_S,
                                             const Eigen::Isometry3d& X_SR_expected);
 
   /// The method.

@@ -1,6 +1,7 @@
 #include "pipelines/boom_lidar_registration.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -184,13 +185,6 @@ std::optional<double> receiver_approach_end_s(const EntitySpec& receiver) {
 
 namespace {
 
-Eigen::Isometry3d pose_of(const std::array<double, 3>& p, const std::array<double, 4>& q_wxyz) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  return X;
-}
-
 double rotation_angle_deg(const Eigen::Matrix3d& R) {
   return Eigen::AngleAxisd(R).angle() * 180.0 / kPi;
 }
@@ -322,13 +316,12 @@ class BoomLidarRegistrationPipeline final : public SimPipeline {
     ++frames_;
     // The flight side knows its own pose (the tanker's navigation and the LiDAR's lever arm) and
     // assumes the receiver flies the tanker's attitude near its expected position.
-    const Eigen::Isometry3d X_WS = pose_of(frame.p_WS_m, frame.q_WS_wxyz);
+    const Eigen::Isometry3d X_WS = pose_from_p_q_wxyz(frame.p_WS_m, frame.q_WS_wxyz);
     const Eigen::Isometry3d X_SW = X_WS.inverse();
     const Eigen::Isometry3d X_WT = world.state(tanker_).pose();
     const Eigen::Isometry3d X_TW = X_WT.inverse();
-    Eigen::Isometry3d X_TR_expected = Eigen::Isometry3d::Identity();
-    X_TR_expected.linear() = quaternion_from_rpy_deg(params_.expected_rpy_deg).toRotationMatrix();
-    X_TR_expected.translation() = params_.expected_xyz_m;
+    const Eigen::Isometry3d X_TR_expected =
+        pose_from_xyz_rpy_deg(params_.expected_xyz_m, params_.expected_rpy_deg);
     const Eigen::Isometry3d X_SR_expected = X_SW * X_WT * X_TR_expected;
     // Truth at the frame's exposure: the frame is taken at this step's state.
     const Eigen::Isometry3d X_WR_true = world.state(receiver_).pose();
@@ -337,8 +330,16 @@ class BoomLidarRegistrationPipeline final : public SimPipeline {
     const Eigen::Vector3d p_imu_true_T = X_TW * p_imu_true_W;
     const std::string bin = range_bin_name(range, params_.range_bin_m);
     const Eigen::Isometry3d X_SR_box = params_.oracle_box ? X_SW * X_WR_true : X_SR_expected;
+    // The blurred range image's cloud is the same for every method: built once, and its time
+    // counted in each method's, as if each ran on its own computer.
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Eigen::Vector3d> cloud_S =
+        receiver_frame_cloud(frame, params_.chain.median_kernel, params_.chain.projection);
+    const double cloud_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::size_t k = 0; k < trackers_.size(); ++k) {
-      const ReceiverRegistrationResult r = trackers_[k].register_frame(frame, X_SR_box);
+      ReceiverRegistrationResult r = trackers_[k].register_cloud(cloud_S, X_SR_box);
+      r.run_time_s += cloud_s;
       MethodStats& total = totals_[k];
       MethodStats& binned = bins_[k][bin];
       ++total.frames, ++binned.frames;

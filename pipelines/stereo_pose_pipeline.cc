@@ -95,13 +95,6 @@ void visit_params(ParamVisitor& v, StereoPoseParams& p) {
 
 namespace {
 
-Eigen::Isometry3d pose_of(const std::array<double, 3>& p, const std::array<double, 4>& q_wxyz) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  return X;
-}
-
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& p : points) sum += p;
@@ -195,7 +188,7 @@ class StereoPosePipeline final : public SimPipeline {
     const std::vector<Eigen::Vector3d> cloud_C =
         disparity_to_points(disparity, *rectifier_, params_.max_depth_m);
     // The flight side knows its own pose (the tanker's navigation and the camera lever arm).
-    const Eigen::Isometry3d X_WC = pose_of(frame.p_WS_m, frame.q_WS_wxyz);
+    const Eigen::Isometry3d X_WC = pose_from_p_q_wxyz(frame.p_WS_m, frame.q_WS_wxyz);
     const Eigen::Isometry3d X_CW = X_WC.inverse();
     // Poses at the left exposure (a skewed pair is published at its right image's time).
     const CameraTruth* truth = camera_->outputs().latest<CameraTruth>();

@@ -87,5 +87,15 @@ TEST(Rotation, PoseFromXyzRpyDegMapsBodyPointsToTheWorld) {
   EXPECT_EQ(Y.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
 }
 
+// A frame's (p, q_wxyz): a quarter turn about z, written out by hand, and the position.
+TEST(Rotation, PoseFromPositionAndQuaternion) {
+  const double h = std::sqrt(0.5);
+  const Eigen::Isometry3d X = pose_from_p_q_wxyz({1.0, -2.0, 3.5}, {h, 0.0, 0.0, h});
+  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(1.0, -2.0, 3.5), 0.0));
+  EXPECT_TRUE((X * Eigen::Vector3d(1, 0, 0)).isApprox(Eigen::Vector3d(1.0, -1.0, 3.5), 1e-15));
+  EXPECT_TRUE((X.linear() * Eigen::Vector3d(0, 1, 0)).isApprox(Eigen::Vector3d(-1, 0, 0), 1e-15));
+  EXPECT_EQ(X.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+}
+
 }  // namespace rotation_test
 }  // namespace vtr

@@ -294,24 +294,11 @@ TEST(Cli, SighupEndsARunLikeSigterm) {
 // `nohup vtr run ...`: SIGHUP arrives ignored and must stay ignored; the run completes.
 TEST(Cli, AnIgnoredSighupStaysIgnored) {
   const std::string dir = test::make_temp_dir("cli-nohup");
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
   ::signal(SIGHUP, SIG_IGN);  // inherited by the child, as nohup does (restored below)
-  std::vector<std::string> argv_text = {kVtr,           "run",   "falling_bodies", "--set",
-                                        "duration_s=1", "--out", dir + "/run"};
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kVtr.c_str(), &actions, &attr, argv.data(), environ);
+  const pid_t pid =
+      spawn_vtr({"run", "falling_bodies", "--set", "duration_s=1", "--out", dir + "/run"});
   ::signal(SIGHUP, SIG_DFL);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  ASSERT_EQ(rc, 0);
+  ASSERT_GT(pid, 0);
   // vtr decides about SIGHUP before it installs SIGTERM's handler: then send the hang-up.
   ASSERT_TRUE(wait_for_handler(pid, SIGTERM));
   ::kill(pid, SIGHUP);

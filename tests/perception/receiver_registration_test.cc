@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "perception/cloud_filters.h"
+#include "perception/range_median_filter.h"
 #include "perception/registration_mse.h"
 
 namespace vtr {
@@ -243,6 +244,27 @@ TEST(ReceiverRegistration, FgrIsOpen3dFgrOnTheVoxelCloudsWithTheOneTwoFiveRadii)
     EXPECT_TRUE(r.X_SR.matrix() == expected.X_SR.matrix());
   }
   EXPECT_DOUBLE_EQ(r.mse_m2, registration_mse_m2(reference(), r.sensed_S, r.X_SR));
+}
+
+// A pipeline builds the frame's cloud once for every method: registering that cloud is
+// registering the frame, to the bit.
+TEST(ReceiverRegistration, RegisteringTheSharedCloudIsRegisteringTheFrame) {
+  const Mesh mesh = receiver_mesh();
+  const FlashLidarFrame frame = cast_frame(mesh, true_pose(), 96, 72, 0.5);
+  ReceiverRegistrationParams p = chain_params();
+  p.median_kernel = 3;
+  const Eigen::Isometry3d X_expected = offset(true_pose(), {0.2, -0.1, 0.1}, 0.02);
+  ReceiverRegistration by_frame(RegistrationMethod::kIcpPointToPlane, p, reference());
+  ReceiverRegistration by_cloud(RegistrationMethod::kIcpPointToPlane, p, reference());
+  const std::vector<Eigen::Vector3d> cloud = receiver_frame_cloud(frame, 3, p.projection);
+  EXPECT_EQ(cloud, lidar_frame_to_points(median_blur_range(frame, 3), p.projection));
+  const ReceiverRegistrationResult a = by_frame.register_frame(frame, X_expected);
+  const ReceiverRegistrationResult b = by_cloud.register_cloud(cloud, X_expected);
+  ASSERT_TRUE(a.registered);
+  EXPECT_TRUE(a.X_SR.matrix() == b.X_SR.matrix());
+  EXPECT_EQ(a.sensed_S, b.sensed_S);
+  EXPECT_EQ(a.cloud_points, cloud.size());
+  EXPECT_EQ(a.correspondences, b.correspondences);
 }
 
 TEST(ReceiverRegistration, RejectsBadSettings) {
