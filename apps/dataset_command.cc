@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "apps/scenario_source.h"
 #include "engine/atomic_file.h"
 #include "engine/dataset/dataset_card.h"
+#include "engine/dataset/image_augmentation.h"
 #include "engine/input_error.h"
 #include "engine/runner.h"
 #include "engine/stop_request.h"
@@ -23,15 +25,22 @@
 namespace vtr {
 namespace {
 
-std::vector<RandomAxis> load_randomization(const std::string& path) {
+// The randomisation file: `axes` (scenario keys, per episode) and, optionally, `augment`
+// (image-space augmentation, per sample) into *augment.
+std::vector<RandomAxis> load_randomization(const std::string& path, AugmentationSpec* augment) {
   if (path.empty()) return {};
   auto document = std::make_shared<ConfigDocument>();
   document->file = path;
   const ConfigNode root(parse_yaml_text(read_input_file(path, "randomisation"), path), "",
                         document);
   root.expect_map();
-  std::vector<RandomAxis> axes = parse_random_axes(root.child("axes"));
-  root.check(!axes.empty(), "axes", "needs at least one axis");
+  const ConfigNode augment_node = root.child_or_null("augment");
+  if (!augment_node.is_null()) *augment = parse_augmentation(augment_node);
+  std::vector<RandomAxis> axes;
+  if (augment->empty() || root.has("axes")) {
+    axes = parse_random_axes(root.child("axes"));
+    root.check(!axes.empty(), "axes", "needs at least one axis");
+  }
   root.reject_unknown_keys();
   return axes;
 }
@@ -98,9 +107,13 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
       c.split[0] < 0 || c.split[1] < 0 || c.split[2] < 0)
     throw_option_error("--split", "expected three fractions train,val,test that sum to 1");
   std::error_code ec;
+  if (fs::exists(c.out_dir, ec) && !fs::is_directory(c.out_dir, ec))
+    throw_option_error("--out",
+                       c.out_dir + " is not a directory; give a new directory for the dataset");
   if (fs::exists(c.out_dir, ec) && !fs::is_empty(c.out_dir, ec))
     throw_option_error("--out", c.out_dir + " is not empty; give a new directory for the dataset");
-  const std::vector<RandomAxis> axes = load_randomization(c.randomize_file);
+  AugmentationSpec augment;
+  const std::vector<RandomAxis> axes = load_randomization(c.randomize_file, &augment);
   const Extensions extensions = builtin_extensions();
   ScenarioOverrides base_overrides;
   base_overrides.set = c.set;
@@ -124,14 +137,17 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
       break;
     }
   if (sensor_spec == nullptr)
-    throw_option_error("--sensor", sensor.empty()
-                                       ? "the scenario has no flash_lidar sensor and no camera"
-                                       : "the scenario has no flash_lidar sensor named '" + sensor +
-                                             "' and no camera of that name");
+    throw_option_error("--sensor",
+                       sensor.empty()
+                           ? "the scenario has no flash_lidar sensor and no camera or rgbd sensor"
+                           : "the scenario has no flash_lidar sensor named '" + sensor +
+                                 "' and no camera or rgbd sensor of that name");
   sensor = sensor_spec->name;
-  const std::unique_ptr<DatasetWriter> writer = [&]() {
+  const std::unique_ptr<DatasetWriter> writer = [&]() -> std::unique_ptr<DatasetWriter> {
     try {
-      return make_dataset_writer(c.format);
+      std::unique_ptr<DatasetWriter> format_writer = make_dataset_writer(c.format);
+      if (augment.empty()) return format_writer;
+      return std::make_unique<AugmentingDatasetWriter>(std::move(format_writer), augment);
     } catch (const std::invalid_argument& e) {
       std::string known;
       for (const std::string& f : dataset_formats()) known += (known.empty() ? "" : ", ") + f;
@@ -142,6 +158,10 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
                                 {"type", sensor_spec->type},
                                 {"params", yaml_to_json(sensor_spec->params.yaml())}};
   mark_randomised_params(sensor_json["params"], "sensors." + sensor + ".", axes);
+  if (!augment.empty() && sensor_spec->type != "camera" && sensor_spec->type != "rgbd")
+    throw InputError(augment.location, "augment",
+                     "image augmentation needs a camera or rgbd sensor; sensor '" + sensor +
+                         "' is a " + sensor_spec->type);
   const std::string unsupported = writer->unsupported_sensor(sensor_json);
   if (!unsupported.empty()) throw_option_error("--format", unsupported);
   const std::uint64_t per_episode = c.per_episode ? *c.per_episode : (axes.empty() ? 0 : 1);
@@ -169,7 +189,16 @@ int dataset_command(const DatasetCommand& c, const std::string& command_line,
     std::vector<std::pair<std::string, std::string>> drawn;
     const ScenarioOverrides overrides =
         episode_overrides(c, sensor, axes, base.seed, episode, &drawn);
-    const Scenario scenario = load_named_scenario(c.scenario, overrides, extensions);
+    // A stop while this episode loads ends the dataset as one between physics steps does: what
+    // earlier episodes wrote is completed (the writer's files, splits, the card), exit 130.
+    std::optional<Scenario> loaded;
+    try {
+      loaded.emplace(load_named_scenario(c.scenario, overrides, extensions));
+    } catch (const StopRequested&) {
+      interrupted = true;
+      break;
+    }
+    const Scenario& scenario = *loaded;
     DatasetCaptureConfig capture;
     capture.sensor = sensor;
     capture.every = c.every;

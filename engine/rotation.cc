@@ -1,5 +1,8 @@
 #include "engine/rotation.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace vtr {
 
 Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy_rad) {
@@ -10,6 +13,18 @@ Eigen::Quaterniond quaternion_from_rpy(const Eigen::Vector3d& rpy_rad) {
 
 Eigen::Quaterniond quaternion_from_rpy_deg(const Eigen::Vector3d& rpy_deg) {
   return quaternion_from_rpy(rpy_deg * deg_to_rad(1.0));
+}
+
+Eigen::Vector3d rpy_deg_from_rotation(const Eigen::Matrix3d& R) {
+  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
+  if (cos_pitch < 1e-7) {
+    // Gimbal lock: R = Rz(yaw) Ry(+-90) with roll 0 (R01 = -sin(yaw), R11 = cos(yaw)).
+    return Eigen::Vector3d(0.0, R(2, 0) < 0 ? 90.0 : -90.0,
+                           rad_to_deg(std::atan2(-R(0, 1), R(1, 1))));
+  }
+  return Eigen::Vector3d(rad_to_deg(std::atan2(R(2, 1), R(2, 2))),
+                         rad_to_deg(std::atan2(-R(2, 0), cos_pitch)),
+                         rad_to_deg(std::atan2(R(1, 0), R(0, 0))));
 }
 
 Eigen::Isometry3d pose_from_xyz_rpy_deg(const Eigen::Vector3d& xyz_m,

@@ -15,6 +15,7 @@
 #include "interfaces/camera_truth.h"
 #include "interfaces/frames.h"
 #include "interfaces/lidar_truth.h"
+#include "interfaces/rgbd_frame.h"
 
 namespace vtr {
 
@@ -44,6 +45,12 @@ struct OutputKind<StereoCameraFrame> {
 template <>
 struct OutputKind<CameraTruth> {
   static constexpr const char* name = "camera_truth";
+};
+
+/// An RGB-D frame (colour, 16-bit depth, calibration) as the flight code gets it.
+template <>
+struct OutputKind<RgbdFrame> {
+  static constexpr const char* name = "rgbd_frame";
 };
 
 /// The outputs of one sensor: kind -> the sensor's buffer holding the latest value. The buffers

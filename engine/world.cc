@@ -243,6 +243,13 @@ bool World::body_simulation_disabled(std::size_t index) const {
   return bodies_[index].body->getActivationState() == DISABLE_SIMULATION;
 }
 
+void World::set_kinematic_state(std::size_t index, const KinematicState& state) {
+  Body& body = bodies_[index];
+  assert(body.kind == BodyKind::kKinematic && !body.trajectory);
+  body.scripted = state;
+  body.motion_state->setWorldTransform(btTransform(to_bt(state.q_WB), to_bt(state.p_W_m)));
+}
+
 BodyState World::state(std::size_t index) const {
   const Body& body = bodies_[index];
   BodyState s;

@@ -115,6 +115,11 @@ class World {
   bool body_simulation_disabled(std::size_t index) const;
   /// Current state of a body (the scripted state for kinematic bodies).
   BodyState state(std::size_t index) const;
+  /// Poses a kinematic body that was added without a trajectory (its model moves it, e.g. the
+  /// robot arm's links, from a substep callback): state() returns `state` from now on and Bullet
+  /// moves the body there in the coming substep. Precondition: body_kind(index) is kKinematic
+  /// and the body has no trajectory.
+  void set_kinematic_state(std::size_t index, const KinematicState& state);
   /// The Bullet body, for models that attach constraints or apply forces.
   btRigidBody* bullet_body(std::size_t index) const { return bodies_[index].body.get(); }
   /// The Bullet world itself.

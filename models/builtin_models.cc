@@ -1,5 +1,6 @@
 #include "models/builtin_models.h"
 
+#include "models/b737_refuel_panel.h"
 #include "models/c12_receiver.h"
 #include "models/checkerboard.h"
 #include "models/conference_room.h"
@@ -10,7 +11,9 @@
 #include "models/multicopter.h"
 #include "models/pseudo_receiver.h"
 #include "models/receiver_aircraft.h"
+#include "models/refuelling_adaptor.h"
 #include "models/refuelling_boom.h"
+#include "models/robot_arm.h"
 #include "models/tanker.h"
 
 namespace vtr {
@@ -28,6 +31,9 @@ void register_builtin_models(Extensions& extensions) {
   extensions.models.add(receiver_aircraft_model_type());
   extensions.models.add(refuelling_boom_model_type());
   extensions.models.add(tanker_model_type());
+  extensions.models.add(robot_arm_model_type());
+  extensions.models.add(b737_refuel_panel_model_type());
+  extensions.models.add(refuelling_adaptor_model_type());
 }
 
 }  // namespace vtr

@@ -6,6 +6,7 @@
 #include "pipelines/camera_dataset_sample.h"
 #include "pipelines/lidar_dataset_sample.h"
 #include "sensors/camera_params.h"
+#include "sensors/rgbd_params.h"
 
 namespace vtr {
 namespace {
@@ -78,9 +79,14 @@ std::unique_ptr<SimPipeline> make_dataset_capture(const DatasetCaptureConfig& co
       std::string mount;
       double near_m = 0.0, far_m = std::numeric_limits<double>::infinity();
       for (const SensorSpec& spec : runtime.scenario.sensors) {
-        if (spec.name != config.sensor || !spec.params.holds<CameraParams>()) continue;
-        const CameraParams& p = spec.params.get<CameraParams>();
-        mount = p.mount_entity, near_m = p.near_m, far_m = p.far_m;
+        if (spec.name != config.sensor) continue;
+        if (spec.params.holds<CameraParams>()) {
+          const CameraParams& p = spec.params.get<CameraParams>();
+          mount = p.mount_entity, near_m = p.near_m, far_m = p.far_m;
+        } else if (spec.params.holds<RgbdParams>()) {  // the colour imager's images
+          const RgbdParams& p = spec.params.get<RgbdParams>();
+          mount = p.mount_entity, near_m = p.near_m, far_m = p.far_m;
+        }
       }
       // Labelled entities and their models, once per episode: the world as it starts.
       auto entities = std::make_shared<const std::vector<CameraLabelledEntity>>(

@@ -15,7 +15,10 @@ vtr_library(vtr_sensors
   lidar_frame_io.cc
   planck_band.cc
   png_encoder.cc
-  sensor_mount.cc)
+  sensor_mount.cc
+  rgbd_params.cc
+  rgbd_depth_model.cc
+  rgbd_sensor.cc)
 target_link_libraries(vtr_sensors PUBLIC vtr_interfaces vtr_engine Eigen3::Eigen PRIVATE PNG::PNG)
 # OpenCV's lens model (camera_distortion.cc) and the calibration export (camera_sensor.cc); not
 # part of the public headers.

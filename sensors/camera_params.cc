@@ -9,9 +9,8 @@
 #include "sensors/frame_rate.h"
 
 namespace vtr {
-namespace {
 
-void visit_noise(ParamVisitor& v, CameraNoiseParams& n) {
+void visit_camera_noise(ParamVisitor& v, CameraNoiseParams& n) {
   v.flag("enabled", n.enabled, "false: the noise-free image, quantised");
   v.number("read_sigma_e", n.read_sigma_e, "e-", "read noise, rms (EO)").at_least(0);
   v.number("full_well_e", n.full_well_e, "e-",
@@ -25,7 +24,7 @@ void visit_noise(ParamVisitor& v, CameraNoiseParams& n) {
       .at_least(0);
 }
 
-void visit_optics(ParamVisitor& v, CameraOpticsParams& o) {
+void visit_camera_optics(ParamVisitor& v, CameraOpticsParams& o) {
   v.number("pixel_pitch_um", o.pixel_pitch_um, "um", "pixel pitch").within(0.1, 100);
   v.number("quantum_efficiency", o.quantum_efficiency, "", "electrons per photon")
       .within(0, 1, true, false);
@@ -33,6 +32,8 @@ void visit_optics(ParamVisitor& v, CameraOpticsParams& o) {
       .within(100, 20000);
   v.number("transmission", o.transmission, "", "lens transmission").within(0, 1, true, false);
 }
+
+namespace {
 
 void visit_ir(ParamVisitor& v, CameraIrParams& ir) {
   v.number("band_lo_um", ir.band_lo_um, "um", "lower band edge").within(0.5, 100);
@@ -52,6 +53,22 @@ YAML::Node flow_list(std::initializer_list<YAML::Node> items) {
 }
 
 }  // namespace
+
+CustomParam image_resolution_param(int& width, int& height) {
+  return {"[width, height]", "px", "image size in whole pixels, 16..4096 each",
+          [&width, &height](const ConfigNode& res) {
+            const std::vector<double> wh = res.as_number_list();
+            if (wh.size() != 2 || wh[0] != std::floor(wh[0]) || wh[1] != std::floor(wh[1]) ||
+                wh[0] < 16 || wh[1] < 16 || wh[0] > 4096 || wh[1] > 4096) {
+              res.fail("expected [width, height] in whole pixels, 16..4096");
+            }
+            width = static_cast<int>(wh[0]);
+            height = static_cast<int>(wh[1]);
+          },
+          [&width, &height] {
+            return flow_list({YAML::Node(width), YAML::Node(height)});
+          }};
+}
 
 std::vector<std::string> camera_preset_names() {
   return {"eo_gt1290c", "ir_lwir_1024"};
@@ -80,20 +97,7 @@ void visit_params(ParamVisitor& v, CameraParams& p) {
     v.vector3("xyz_m", p.mount_xyz_m, "m", "mount position in the body frame");
     v.vector3("rpy_deg", p.mount_rpy_deg, "deg", "mount roll, pitch, yaw in the body frame");
   });
-  v.custom("resolution", {"[width, height]", "px", "image size in whole pixels, 16..4096 each",
-                          [&](const ConfigNode& res) {
-                            const std::vector<double> wh = res.as_number_list();
-                            if (wh.size() != 2 || wh[0] != std::floor(wh[0]) ||
-                                wh[1] != std::floor(wh[1]) || wh[0] < 16 || wh[1] < 16 ||
-                                wh[0] > 4096 || wh[1] > 4096) {
-                              res.fail("expected [width, height] in whole pixels, 16..4096");
-                            }
-                            p.width = static_cast<int>(wh[0]);
-                            p.height = static_cast<int>(wh[1]);
-                          },
-                          [&] {
-                            return flow_list({YAML::Node(p.width), YAML::Node(p.height)});
-                          }});
+  v.custom("resolution", image_resolution_param(p.width, p.height));
   v.number("fov_deg", p.fov_horizontal_deg, "deg", "full horizontal field of view (square pixels)")
       .within(1, 170, false, true);
   v.number("rate_hz", p.rate_hz, "Hz", "frame rate; must divide the physics rate 1/dt_s");
@@ -166,9 +170,9 @@ void visit_params(ParamVisitor& v, CameraParams& p) {
                   " GiB (resolution x stereo x antialias_samples); at most 4 GiB");
   }
   v.group("noise", "photon transfer (EO) and NETD (IR); every term can be switched off",
-          [&] { visit_noise(v, p.noise); });
+          [&] { visit_camera_noise(v, p.noise); });
   v.group("optics", "the EO camera equation's optics and detector",
-          [&] { visit_optics(v, p.optics); });
+          [&] { visit_camera_optics(v, p.optics); });
   v.group("ir", "the LWIR band and its radiance -> counts response", [&] { visit_ir(v, p.ir); });
   v.flag(
       "record", p.record,

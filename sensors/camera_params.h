@@ -79,6 +79,16 @@ std::vector<std::string> camera_preset_names();
 /// Defaults of a preset. Precondition: the name is one of camera_preset_names().
 CameraParams camera_preset(const std::string& name);
 
+/// The keys of the `noise:` group (shared with the RGB-D camera's colour imager).
+void visit_camera_noise(ParamVisitor& v, CameraNoiseParams& n);
+
+/// The keys of the `optics:` group (shared with the RGB-D camera's colour imager).
+void visit_camera_optics(ParamVisitor& v, CameraOpticsParams& o);
+
+/// The `resolution: [width, height]` key (whole pixels, 16..4096 each) reading into and writing
+/// from width and height, which must outlive the visit.
+CustomParam image_resolution_param(int& width, int& height);
+
 /// Every key of a `type: camera` sensor item (besides name and type). Parsing starts from
 /// camera_preset(preset), so the preset sets the defaults.
 void visit_params(ParamVisitor& v, CameraParams& p);

@@ -39,6 +39,38 @@ cv::Mat to_cv(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
+void add_shading_materials_and_lighting(const SensorRuntime& runtime, double band_lo_m,
+                                        double band_hi_m, RenderViewRequest& request) {
+  const Scenario& scenario = runtime.scenario;
+  const EnvironmentSpec& env = scenario.environment;
+  for (const auto& material_name : runtime.material_names) {
+    const MaterialSpec& m = scenario.materials.at(material_name);
+    RenderMaterial r;
+    r.albedo_rgb = m.color_rgb.cast<float>();
+    r.specular = static_cast<float>(m.specular);
+    r.shininess = static_cast<float>(m.shininess);
+    r.pattern = pattern_code(m.pattern.type);
+    r.pattern_size_m = static_cast<float>(m.pattern.type == "checker" ? m.pattern.square_m
+                                                                      : m.pattern.feature_size_m);
+    r.pattern_seed = static_cast<std::uint32_t>(m.pattern.seed);
+    // What leaves the surface in the band: its emission and the sky it reflects (grey, diffuse).
+    r.ir_radiance = static_cast<float>(ir_scene_radiance(
+        m.temperature_k, m.emissivity, env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
+    // A pattern's paints differ in emissivity too: linearly from (1 - contrast) eps at pattern
+    // level 0 to eps at level 1 (random shapes span 0.08..1, the checker 0.15 and 1).
+    r.ir_radiance_dark = static_cast<float>(
+        ir_scene_radiance(m.temperature_k, m.emissivity * (1.0 - m.pattern.emissivity_contrast),
+                          env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
+    request.materials.push_back(r);
+  }
+  const double az = env.lighting.sun_azimuth_deg * kPi / 180;
+  const double el = env.lighting.sun_elevation_deg * kPi / 180;
+  request.lighting.sun_direction_W = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                      std::sin(el)};
+  request.lighting.sun_irradiance_wpm2 = env.lighting.sun_irradiance_wpm2;
+  request.lighting.ambient_fraction = env.lighting.ambient_fraction;
+}
+
 CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRuntime& runtime)
     : name_(spec.name),
       params_(spec.params.get<CameraParams>()),
@@ -70,32 +102,7 @@ CameraSensor::CameraSensor(const SensorSpec& spec, const World& world, SensorRun
       kRangeSensorChannels | kRenderDepth | (visible ? kRenderColor : kRenderIrRadiance);
   request.layers = params_.stereo.enabled && skew_steps_ == 0 ? 2 : 1;
   request.antialias_samples = params_.antialias_samples;
-  for (const auto& material_name : runtime.material_names) {
-    const MaterialSpec& m = scenario.materials.at(material_name);
-    RenderMaterial r;
-    r.albedo_rgb = m.color_rgb.cast<float>();
-    r.specular = static_cast<float>(m.specular);
-    r.shininess = static_cast<float>(m.shininess);
-    r.pattern = pattern_code(m.pattern.type);
-    r.pattern_size_m = static_cast<float>(m.pattern.type == "checker" ? m.pattern.square_m
-                                                                      : m.pattern.feature_size_m);
-    r.pattern_seed = static_cast<std::uint32_t>(m.pattern.seed);
-    // What leaves the surface in the band: its emission and the sky it reflects (grey, diffuse).
-    r.ir_radiance = static_cast<float>(ir_scene_radiance(
-        m.temperature_k, m.emissivity, env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
-    // A pattern's paints differ in emissivity too: linearly from (1 - contrast) eps at pattern
-    // level 0 to eps at level 1 (random shapes span 0.08..1, the checker 0.15 and 1).
-    r.ir_radiance_dark = static_cast<float>(
-        ir_scene_radiance(m.temperature_k, m.emissivity * (1.0 - m.pattern.emissivity_contrast),
-                          env.sky_temperature_k, 1.0, 0.0, band_lo_m, band_hi_m));
-    request.materials.push_back(r);
-  }
-  const double az = env.lighting.sun_azimuth_deg * kPi / 180;
-  const double el = env.lighting.sun_elevation_deg * kPi / 180;
-  request.lighting.sun_direction_W = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                      std::sin(el)};
-  request.lighting.sun_irradiance_wpm2 = env.lighting.sun_irradiance_wpm2;
-  request.lighting.ambient_fraction = env.lighting.ambient_fraction;
+  add_shading_materials_and_lighting(runtime, band_lo_m, band_hi_m, request);
   // What the camera sees where nothing is hit: a uniform sky (EO: radiance L gives a horizontal
   // surface the irradiance pi L) or the sky's LWIR emission.
   if (visible) {
@@ -328,15 +335,19 @@ void CameraSensor::record() {
       << stem << "_depth.npy," << stem << "_object_id.npy\n";
 }
 
+nlohmann::json mount_optical_pose_json(const SensorMount& mount, const std::string& body) {
+  const Eigen::Isometry3d X_BS = optical_pose_in_world(Eigen::Isometry3d::Identity(), mount);
+  const Eigen::Quaterniond q = w_positive(Eigen::Quaterniond(X_BS.linear()));
+  return nlohmann::json{
+      {"body", body},
+      {"xyz_m", {X_BS.translation().x(), X_BS.translation().y(), X_BS.translation().z()}},
+      {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+      {"frame", "optical S: x right, y down, z forward"}};
+}
+
 void CameraSensor::write_meta() const {
   const auto pose_json = [&](const SensorMount& mount) {
-    const Eigen::Isometry3d X_BS = optical_pose_in_world(Eigen::Isometry3d::Identity(), mount);
-    const Eigen::Quaterniond q = w_positive(Eigen::Quaterniond(X_BS.linear()));
-    return nlohmann::json{
-        {"body", params_.mount_entity},
-        {"xyz_m", {X_BS.translation().x(), X_BS.translation().y(), X_BS.translation().z()}},
-        {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}},
-        {"frame", "optical S: x right, y down, z forward"}};
+    return mount_optical_pose_json(mount, params_.mount_entity);
   };
   const Eigen::Quaterniond q_BM = w_positive(mount_left_.R_BM);
   const Eigen::Matrix3d K = frame_.calibration.K1;

@@ -89,6 +89,17 @@ class CameraSensor final : public SimSensor {
   std::unique_ptr<StreamedFile> index_;
 };
 
+/// Appends to request.materials one RenderMaterial per renderer material of the run (albedo,
+/// specular, pattern; the in-band LWIR radiance for a band of band_lo_m..band_hi_m metres) and
+/// sets request.lighting from the scenario's sun and sky: what a shading view of any camera
+/// (type: camera, type: rgbd) draws with.
+void add_shading_materials_and_lighting(const SensorRuntime& runtime, double band_lo_m,
+                                        double band_hi_m, RenderViewRequest& request);
+
+/// meta.json's record of a sensor's optical frame S on its body: {body, xyz_m, q_wxyz (w >= 0),
+/// frame}, X_BS of the mount (metres).
+nlohmann::json mount_optical_pose_json(const SensorMount& mount, const std::string& body);
+
 /// OpenCV FileStorage YAML of a calibration (K1, D1, K2, D2, R, T, image_size and, for a pair,
 /// cv::stereoRectify's R1, R2, P1, P2, Q), as calibration.yaml holds it.
 std::string calibration_yaml(const StereoCalibration& calibration, bool stereo);

@@ -15,6 +15,23 @@ struct SensorMount {
   Eigen::Quaterniond R_BM = Eigen::Quaterniond::Identity();  ///< mount orientation in the body
 };
 
+/// A mount placed on a sphere around the body's origin, looking at it (MuJoCo's camera
+/// `mode="targetbody"` fixed at one place; CARLA's spectator orbits): the mount origin sits at
+/// distance_m from the body origin in direction (sin p cos a, sin p sin a, cos p) of the body
+/// frame, p = polar_deg from the body +z, a = azimuth_deg about +z from +x. The mount's x
+/// (boresight) points at the origin; its z (up) is minus the polar tangent
+/// (cos p cos a, cos p sin a, -sin p), i.e. towards the pole; roll_deg then turns it about the
+/// boresight.
+struct MountOrbit {
+  double distance_m = 1.0;   ///< distance of the mount origin from the body origin, metres (> 0)
+  double polar_deg = 0.0;    ///< angle of the direction from the body +z, degrees [0, 180]
+  double azimuth_deg = 0.0;  ///< angle about the body +z from +x, degrees
+  double roll_deg = 0.0;     ///< turn about the boresight, degrees
+};
+
+/// The mount of an orbit: its origin and orientation in the body frame (metres).
+SensorMount orbit_mount(const MountOrbit& orbit);
+
 /// Rotation from the optical frame O to the mount frame M (columns are O's axes in M).
 Eigen::Matrix3d optical_to_mount_rotation();
 

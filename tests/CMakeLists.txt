@@ -33,13 +33,15 @@ set(vtr_release_only_determinism_test
     # NoSourceTree.* runs airborne_probe_drogue_{light,moderate}; Airborne.*, AirMass.*, Dryden*
     Determinism.AirborneModerateTurbulenceTwice)
 set(vtr_release_only_stereo_pose_pipeline_test
-    # StereoPose.IrPairWithinFiveMetres: the same pipeline on the IR pair (100 s under ASan)
+    # StereoPose.SameSeedSameEstimates runs the same pipeline on the IR pair for 0.4 s (the full
+    # 2.2 s approach took 50-76 s under ASan); golden_outputs holds the EO scenario's outputs
     StereoPose.EoPairWithinFiveMetres
-    StereoPose.SameSeedSameEstimates)  # StereoPose.IrPairWithinFiveMetres: same pipeline
+    StereoPose.IrPairWithinFiveMetres)
 set(vtr_release_only_multicopter_boom_pipeline_test
-    # MulticopterBoom.RealisticNavigation...: the same pipeline with the navigation errors and link
+    # MulticopterBoom.SameSeedSameEstimates: the same pipeline, scenario, navigation errors and
+    # link for 1 s, twice (the 12 s closed loops took 40-62 s under ASan)
     MulticopterBoom.IdealNavigationHoldsTheContactPositionAndTheBoomMakesContact
-    MulticopterBoom.SameSeedSameEstimates)  # MulticopterBoom.RealisticNavigation...: longer
+    MulticopterBoom.RealisticNavigationAndLinkHoldFormationWithinDecimetres)
 set(vtr_release_only_boom_lidar_registration_test
     # BoomLidar.SameSeedSameOutputsAndTheReportDrawsTheFigures: the same pipeline, scenario and
     # report for 3 s (the full approaches take minutes under ASan)
@@ -64,8 +66,11 @@ set(vtr_release_only_ground_test_test
     # GroundTest.Fov9SeesOnlyTheTapeLosesPartOfTheRingAndStillCaptures (its ring clipped at close
     # range) and DrogueCentre's clipped-ring cases run the edge fit under the sanitizers
     GroundTest.Fov9HardSeedsCaptureWithTheCloseRangeEdgeFit
-    # GroundTest.Fov30CentreErrorIsLateralPixelsPlusTheTwoRingRangeOffset: the same pipeline
-    GroundTest.Fov30RingsInOnePlaneLeaveOnlyTheFaceAndSlantOffsets)
+    # GroundTest.Fov30CentreErrorsAreSmall: the same scenario, seed and run
+    GroundTest.Fov30CentreErrorIsLateralPixelsPlusTheTwoRingRangeOffset
+    GroundTest.Fov30RingsInOnePlaneLeaveOnlyTheFaceAndSlantOffsets
+    # GroundTest.Fov30CentreErrorsAreSmall: the same pipeline; Fov45 skips its early frames
+    GroundTest.Fov45CapturesForSeveralSeeds)
 set(vtr_release_only_dryden_turbulence_test
     # DrydenGust.SameSeedSameGustsOtherSeedOtherGusts and the airborne tests step the same filter
     # under the sanitizers; these are its 20480 s statistical runs (66 s under ASan)
@@ -73,6 +78,10 @@ set(vtr_release_only_dryden_turbulence_test
     TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/1
     TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/2
     TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/3)
+set(vtr_release_only_ground_refuel_adaptor_pipeline_test
+    # GroundRefuelAdaptor.OracleBoxAtOneMetre... and SameSeedSameEstimates: the same pipeline,
+    # detector and sensor under the sanitizers (six fixed views: 45 s under ASan)
+    GroundRefuelAdaptor.ClassicalDetectorFaceOnFromTwentyCentimetresToTwoMetres)
 set(vtr_release_only_cli_test
     Cli.SigintEndsTheRunAsInterruptedWithCompleteFiles)  # Cli.SighupEndsARunLikeSigterm
 
@@ -247,6 +256,10 @@ vtr_test(drogue_centre_render_test sensors/drogue_centre_render_test.cc LIBS vtr
 vtr_test(mock_drogue_test models/mock_drogue_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(ground_robot_test models/ground_robot_test.cc LIBS vtr_test_support LABELS physics)
 vtr_test(ma3_drogue_test models/ma3_drogue_test.cc LIBS vtr_test_support LABELS render)
+vtr_test(b737_refuel_panel_test models/b737_refuel_panel_test.cc LIBS vtr_test_support)
+vtr_test(refuelling_adaptor_test models/refuelling_adaptor_test.cc LIBS vtr_test_support)
+vtr_test(refuelling_adaptor_render_test models/refuelling_adaptor_render_test.cc LIBS vtr_test_support
+         LABELS render)
 
 # Sweeps, reports and datasets (issue 5).
 vtr_test(sweep_plan_test engine/sweep/sweep_plan_test.cc LIBS vtr_sweep vtr_test_support)
@@ -443,3 +456,27 @@ vtr_test(depth_decimation_test perception/depth_decimation_test.cc LIBS vtr_perc
 vtr_test(depth_spatial_filter_test perception/depth_spatial_filter_test.cc LIBS vtr_perception)
 vtr_test(depth_temporal_filter_test perception/depth_temporal_filter_test.cc LIBS vtr_perception)
 vtr_test(depth_hole_filling_test perception/depth_hole_filling_test.cc LIBS vtr_perception)
+# issue 20 item 3: the refuelling adaptor geometry, its detector, depth position and PnP pose
+vtr_test(refuelling_adaptor_interface_test interfaces/refuelling_adaptor_test.cc LIBS vtr_interfaces)
+vtr_test(adaptor_detector_test perception/adaptor_detector_test.cc LIBS vtr_perception opencv_imgproc)
+vtr_test(adaptor_depth_test perception/adaptor_depth_test.cc LIBS vtr_perception opencv_imgproc)
+vtr_test(adaptor_pnp_test perception/adaptor_pnp_test.cc LIBS vtr_perception)
+# issue 20 item 6: COCO and YOLO dataset writers, image augmentation (domain randomisation)
+vtr_test(coco_dataset_writer_test engine/dataset/coco_dataset_writer_test.cc
+         LIBS vtr_dataset vtr_test_support ${STB_LIBRARY})
+vtr_test(yolo_dataset_writer_test engine/dataset/yolo_dataset_writer_test.cc
+         LIBS vtr_dataset vtr_test_support)
+vtr_test(image_augmentation_test engine/dataset/image_augmentation_test.cc LIBS vtr_dataset)
+vtr_test(detection_dataset_test integration/detection_dataset_test.cc LIBS vtr_test_support
+         ${STB_LIBRARY} LABELS "integration;render")
+# issue 20 item 4: the UR10-class robot arm, its kinematics and the nozzle visual servo
+vtr_test(ur10_kinematics_test controllers/ur10_kinematics_test.cc LIBS vtr_controllers)
+vtr_test(visual_servo_test controllers/visual_servo_test.cc LIBS vtr_controllers)
+vtr_test(robot_arm_test models/robot_arm_test.cc LIBS vtr_test_support LABELS physics)
+# issue 20 item 1: the RGB-D camera (type: rgbd, preset d435)
+vtr_test(rgbd_frame_test interfaces/rgbd_frame_test.cc LIBS vtr_interfaces)
+vtr_test(rgbd_params_test sensors/rgbd_params_test.cc LIBS vtr_test_support)
+vtr_test(rgbd_depth_model_test sensors/rgbd_depth_model_test.cc LIBS vtr_sensors opencv_core)
+vtr_test(rgbd_sensor_test sensors/rgbd_sensor_test.cc LIBS vtr_test_support opencv_core opencv_imgcodecs LABELS render)
+vtr_test(ground_refuel_adaptor_pipeline_test pipelines/ground_refuel_adaptor_pipeline_test.cc
+         LIBS vtr_test_support LABELS integration)

@@ -63,9 +63,12 @@ void mark_randomised_params(nlohmann::json& params, const std::string& prefix,
 
 std::string dataset_card_markdown(const DatasetRecipe& r, const std::string& writer_section) {
   std::ostringstream md;
-  const bool camera = r.info.sensor.value("type", std::string()) == "camera";
+  const std::string type = r.info.sensor.value("type", std::string());
+  const bool camera = type == "camera" || type == "rgbd";
   md << "# Dataset: " << r.info.scenario << "\n\n"
-     << (camera ? "Synthetic camera frames" : "Synthetic flash-LiDAR frames")
+     << (type == "rgbd" ? "Synthetic RGB-D colour frames (the colour imager's images)"
+         : camera       ? "Synthetic camera frames"
+                        : "Synthetic flash-LiDAR frames")
      << " with ground truth, made by vtr.\n\n"
      << "| | |\n|---|---|\n"
      << "| scenario | `" << r.info.scenario << "` (" << r.info.scenario_file << ") |\n"

@@ -1,6 +1,6 @@
 // Dataset writers: one per file format, registered under their format name: `native` (any
-// sensor) and `bop` (cameras, the BOP 6D-pose layout); a COCO writer would implement the same
-// interface.
+// sensor), and for cameras (and the RGB-D colour imager) `bop` (the BOP 6D-pose layout), `coco`
+// (instances JSON, RLE masks) and `yolo` (Ultralytics labels).
 #pragma once
 
 #include <nlohmann/json.hpp>

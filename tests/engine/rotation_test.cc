@@ -97,5 +97,26 @@ TEST(Rotation, PoseFromPositionAndQuaternion) {
   EXPECT_EQ(X.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
 }
 
+// rpy_deg_from_rotation inverts quaternion_from_rpy_deg inside the principal ranges, and at the
+// gimbal lock (pitch +-90) gives roll 0 and the yaw that rebuilds the same rotation.
+TEST(Rotation, RpyFromRotationInvertsRpyToRotation) {
+  for (const Eigen::Vector3d& rpy : {Eigen::Vector3d(10, -20, 30), Eigen::Vector3d(-170, 80, -95),
+                                     Eigen::Vector3d(0, 0, 180), Eigen::Vector3d(45, -89, 0)}) {
+    const Eigen::Matrix3d R = quaternion_from_rpy_deg(rpy).toRotationMatrix();
+    const Eigen::Vector3d back = rpy_deg_from_rotation(R);
+    EXPECT_TRUE(quaternion_from_rpy_deg(back).toRotationMatrix().isApprox(R, 1e-12)) << rpy;
+    if (std::abs(rpy.z()) < 180) {
+      EXPECT_NEAR((back - rpy).norm(), 0.0, 1e-9) << rpy;
+    }
+  }
+  // Pitch -90, yaw -90 with roll 90: the same rotation as roll 0, yaw -180 (x along +z).
+  const Eigen::Matrix3d L =
+      quaternion_from_rpy_deg(Eigen::Vector3d(90, -90, -90)).toRotationMatrix();
+  const Eigen::Vector3d lock = rpy_deg_from_rotation(L);
+  EXPECT_EQ(lock.x(), 0.0);
+  EXPECT_EQ(lock.y(), -90.0);
+  EXPECT_TRUE(quaternion_from_rpy_deg(lock).toRotationMatrix().isApprox(L, 1e-7));
+}
+
 }  // namespace rotation_test
 }  // namespace vtr

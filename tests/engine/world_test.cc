@@ -148,6 +148,43 @@ TEST(World, KinematicBodyFollowsItsTrajectoryAtEachStepTime) {
   EXPECT_NEAR(last.p_WB_m.x(), 1.6, 1e-12);
 }
 
+TEST(World, KinematicBodyWithoutTrajectoryIsPosedByItsModel) {
+  World world(physics(0.01, 2, {0, 0, -9.80665}));
+  BodySpec spec;
+  spec.name = "link";
+  spec.shape = world.own_shape(std::make_unique<btBoxShape>(btVector3(0.2, 0.2, 0.2)));
+  spec.kind = BodyKind::kKinematic;
+  spec.X_WB.translation() = Eigen::Vector3d(0, 0, 1);
+  const std::size_t link = world.add_body(std::move(spec));
+  // The model's callback moves it at 1 m/s along x, turning at 0.5 rad/s about z, to where it is
+  // at the end of each substep (as scripted bodies are).
+  auto at = [](double t) {
+    KinematicState s;
+    s.p_W_m = Eigen::Vector3d(t, 0, 1);
+    s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * t, Eigen::Vector3d::UnitZ()));
+    s.v_W_mps = Eigen::Vector3d(1, 0, 0);
+    s.w_W_radps = Eigen::Vector3d(0, 0, 0.5);
+    return s;
+  };
+  world.set_kinematic_state(link, at(0.0));
+  world.add_substep_callback(
+      [&](World& w, double t_s, double h_s) { w.set_kinematic_state(link, at(t_s + h_s)); });
+  for (int n = 1; n <= 50; ++n) {
+    world.step();
+    const KinematicState want = at(n * 0.01);
+    const BodyState got = world.state(link);
+    ASSERT_LT((got.p_WB_m - want.p_W_m).norm(), 1e-12) << n;
+    ASSERT_LT((got.v_WB_mps - want.v_W_mps).norm(), 1e-12) << n;
+    ASSERT_LT((got.w_WB_radps - want.w_W_radps).norm(), 1e-12) << n;
+    ASSERT_LT(got.q_WB.angularDistance(want.q_WB), 1e-12) << n;
+    // Bullet moved its own body there too; gravity does not act on it.
+    const btTransform& X = world.bullet_body(link)->getWorldTransform();
+    ASSERT_LT((to_eigen(X.getOrigin()) - want.p_W_m).norm(), 1e-12) << n;
+    ASSERT_LT(to_eigen(X.getRotation()).angularDistance(want.q_WB), 1e-12) << n;
+  }
+  EXPECT_NEAR(world.state(link).p_WB_m.z(), 1.0, 1e-15);
+}
+
 TEST(World, AttachedBodyRidesRigidlyOnItsCarrier) {
   World world(physics(0.005, 1, Eigen::Vector3d::Zero()));
   BodySpec carrier;

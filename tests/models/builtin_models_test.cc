@@ -50,9 +50,11 @@ std::string minimal_params(const std::string& type) {
 TEST(BuiltinModels, RegistersExactlyTheShippedModelTypes) {
   const Extensions e = registered();
   const std::vector<std::string> expected = {
-      "c12_receiver",    "checkerboard",      "conference_room", "ground_robot",
-      "hose_drogue",     "ma3_drogue",        "mock_drogue",     "multicopter",
-      "pseudo_receiver", "receiver_aircraft", "refuelling_boom", "tanker"};
+      "b737_refuel_panel", "c12_receiver",      "checkerboard",
+      "conference_room",   "ground_robot",      "hose_drogue",
+      "ma3_drogue",        "mock_drogue",       "multicopter",
+      "pseudo_receiver",   "receiver_aircraft", "refuelling_adaptor",
+      "refuelling_boom",   "robot_arm",         "tanker"};
   EXPECT_EQ(e.models.names(), expected);
   // Models only: sensors and pipelines register elsewhere.
   EXPECT_TRUE(e.sensors.names().empty());

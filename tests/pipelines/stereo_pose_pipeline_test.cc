@@ -77,12 +77,14 @@ TEST(StereoPose, AMonoCameraAndATooSmallBlockAreRefusedAtLoad) {
   }
 }
 
+// On the IR pair, which also runs it under the sanitizers (golden_outputs holds the EO outputs).
 TEST(StereoPose, SameSeedSameEstimates) {
   ScenarioOverrides o = short_approach();
-  o.set[0] = "duration_s=0.6";
+  o.set[0] = "duration_s=0.4";
+  o.set.back() = "sensors.ir.record=false";
   std::string a, b;
-  run_shipped("stereo_pseudo_receiver_eo.yaml", o, "det-a", &a);
-  run_shipped("stereo_pseudo_receiver_eo.yaml", o, "det-b", &b);
+  run_shipped("stereo_pseudo_receiver_ir.yaml", o, "det-a", &a);
+  run_shipped("stereo_pseudo_receiver_ir.yaml", o, "det-b", &b);
   const std::string estimates = test::read_file(a + "/estimates.csv");
   EXPECT_GT(estimates.size(), 100u);
   EXPECT_EQ(test::read_file(b + "/estimates.csv"), estimates);

@@ -47,7 +47,7 @@ const char* const kMinimalItem = "{name: lidar, type: flash_lidar, mount: {entit
 
 TEST(BuiltinSensors, RegistersExactlyTheShippedSensorTypes) {
   const Extensions e = registered();
-  EXPECT_EQ(e.sensors.names(), (std::vector<std::string>{"camera", "flash_lidar"}));
+  EXPECT_EQ(e.sensors.names(), (std::vector<std::string>{"camera", "flash_lidar", "rgbd"}));
   EXPECT_TRUE(e.models.names().empty());
   EXPECT_TRUE(e.pipelines.names().empty());
 }

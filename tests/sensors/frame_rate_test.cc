@@ -10,6 +10,10 @@ TEST(FrameRate, WholeNumbersOfStepsDivide) {
   EXPECT_TRUE(divides_physics_rate(30.0, 1.0 / 300.0));  // 10 steps
   EXPECT_TRUE(divides_physics_rate(25.0, 0.002));        // 20 steps
   EXPECT_TRUE(divides_physics_rate(500.0, 0.002));       // every step
+  // dt_s written to ten digits: 60 Hz is every step, 30 Hz every second (both within 1e-6).
+  EXPECT_TRUE(divides_physics_rate(60.0, 0.0166666667));
+  EXPECT_TRUE(divides_physics_rate(30.0, 0.0166666667));
+  EXPECT_FALSE(divides_physics_rate(60.0001, 0.0166666667));  // 0.99999833 steps
 }
 
 TEST(FrameRate, FractionsFasterRatesAndNonPositiveRatesDoNot) {
