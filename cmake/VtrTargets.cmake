@@ -15,12 +15,16 @@ endfunction()
 # code and then reports its known false -Warray-bounds / -Wstringop-overflow on std::string's
 # operator+ (GCC bug 105651) in our files: those two are off for GCC with the PCH (clang keeps its
 # -Warray-bounds). -Winvalid-pch with -Werror makes an unusable PCH an error, not a slow build.
+# The libraries that get simulation_pch.h share one (REUSE_FROM the first of them): their flags
+# differ only in include paths and in macros the header does not read (VTR_VERSION), which both
+# compilers accept; each own copy cost 9-13 CPU-s at -O2 and 4-6 under ASan.
 option(VTR_LIBRARY_PCH "Precompile the common headers of each vtr library" ON)
 function(vtr_precompile_libraries)
   if(NOT VTR_LIBRARY_PCH)
     return()
   endif()
   get_property(libraries GLOBAL PROPERTY vtr_libraries)
+  set(simulation_pch_owner "")
   foreach(library ${libraries})
     _vtr_collect_links(${library} links)
     if("PkgConfig::BULLET" IN_LIST links)
@@ -30,7 +34,14 @@ function(vtr_precompile_libraries)
     else()
       set(header std_pch.h)
     endif()
-    target_precompile_headers(${library} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/${header})
+    if(header STREQUAL "simulation_pch.h" AND simulation_pch_owner)
+      target_precompile_headers(${library} REUSE_FROM ${simulation_pch_owner})
+    else()
+      target_precompile_headers(${library} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/${header})
+      if(header STREQUAL "simulation_pch.h")
+        set(simulation_pch_owner ${library})
+      endif()
+    endif()
     target_compile_options(${library} PRIVATE -Winvalid-pch
       $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
   endforeach()

@@ -45,12 +45,16 @@ VisualServoOutput VisualServo::update(const VisualServoInput& in) {
   out.phase = phase_;
   out.position_error_m = last_position_error_m_;
   out.angle_error_rad = last_angle_error_rad_;
-  const bool fresh = in.has_estimate && in.t_s - in.estimate_stamp_s <= p_.max_estimate_age_s;
+  // Blind: from the switch to kInsert on, the adaptor pose latched then (base frame).
+  const bool blind =
+      p_.blind_insert && phase_ != VisualServoPhase::kApproach && X_BA_latched_.has_value();
+  const bool fresh =
+      blind || (in.has_estimate && in.t_s - in.estimate_stamp_s <= p_.max_estimate_age_s);
   if (!fresh) return out;  // hold: zero rates, phase kept
   out.holding = false;
 
   const Eigen::Isometry3d X_BF = ur10_forward_kinematics(in.q_rad);
-  const Eigen::Isometry3d X_BA = X_BF * X_FC_ * in.X_CA;
+  const Eigen::Isometry3d X_BA = blind ? *X_BA_latched_ : X_BF * X_FC_ * in.X_CA;
   const Eigen::Isometry3d X_BN = X_BF * X_FN_;
 
   // Tip errors to a target at `offset` on the axis.
@@ -58,7 +62,20 @@ VisualServoOutput VisualServo::update(const VisualServoInput& in) {
                     Eigen::Vector3d* e_R) {
     *target = nozzle_target_pose(X_BA, offset);
     *e_p = target->translation() - X_BN.translation();
-    *e_R = rotation_vector_rad(target->linear() * X_BN.linear().transpose());
+    if (p_.align_roll) {
+      *e_R = rotation_vector_rad(target->linear() * X_BN.linear().transpose());
+    } else {
+      // The smallest rotation from the nozzle axis onto the target axis.
+      const Eigen::Vector3d z_N = X_BN.linear().col(2), z_T = target->linear().col(2);
+      const Eigen::Vector3d axis = z_N.cross(z_T);
+      const double s = axis.norm();
+      if (s > 0.0) {
+        *e_R = axis * (std::atan2(s, z_N.dot(z_T)) / s);
+      } else {  // parallel: none; opposite: a half turn about the nozzle's x axis
+        *e_R = z_N.dot(z_T) > 0.0 ? Eigen::Vector3d::Zero()
+                                  : Eigen::Vector3d(3.14159265358979323846 * X_BN.linear().col(0));
+      }
+    }
   };
   Eigen::Isometry3d target;
   Eigen::Vector3d e_p, e_R;
@@ -69,13 +86,16 @@ VisualServoOutput VisualServo::update(const VisualServoInput& in) {
     const Eigen::Vector3d z_A = X_BA.linear().col(2);
     const Eigen::Vector3d r = X_BN.translation() - X_BA.translation();
     const double off_axis_m = (r - r.dot(z_A) * z_A).norm();
-    if (off_axis_m > 4.0 * p_.align_tolerance_m || e_R.norm() > 4.0 * p_.align_tolerance_rad)
+    if (off_axis_m > 4.0 * p_.align_tolerance_m || e_R.norm() > 4.0 * p_.align_tolerance_rad) {
       phase_ = VisualServoPhase::kApproach;
+      X_BA_latched_.reset();
+    }
   }
   if (phase_ == VisualServoPhase::kApproach) {
     errors(p_.standoff_m, &target, &e_p, &e_R);
     if (e_p.norm() <= p_.align_tolerance_m && e_R.norm() <= p_.align_tolerance_rad) {
       phase_ = VisualServoPhase::kInsert;
+      if (p_.blind_insert) X_BA_latched_ = X_BA;
       errors(0.0, &target, &e_p, &e_R);
     }
   }

@@ -26,11 +26,15 @@
 // insert_max_linear_mps; within the same tolerances of the face, kMated (still servoing on the
 // face). In kInsert or kMated, a tip more than 4 align_tolerance_m off the adaptor axis or
 // 4 align_tolerance_rad off the target attitude falls back to kApproach.
-// Hold: with no estimate, or one older than max_estimate_age_s, q_dot = 0 and the phase is kept.
+// Hold: with no estimate, or one older than max_estimate_age_s (with blind_insert: in kApproach
+// only, later phases use the pose latched at the switch), q_dot = 0 and the phase is kept. With
+// align_roll false, e_R is the rotation vector of the smallest rotation from z_N onto z*_N = -z_A
+// (the roll about the axis is free).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "controllers/ur10_kinematics.h"
 
@@ -48,7 +52,15 @@ struct VisualServoParams {
   double align_tolerance_m = 0.002;     ///< phase switch: tip within this of its target, m
   double align_tolerance_rad = 0.004;   ///< phase switch: attitude within this, rad
   double max_estimate_age_s = 0.2;      ///< estimates older than this are not fresh, s
-  Ur10Joints max_joint_speed_radps =    ///< joint-speed caps q_dot_max, rad/s (> 0)
+  /// true: the nozzle's roll about its axis is servoed too (x_N onto x_A); false: the axis only,
+  /// e_R the smallest rotation taking z_N onto -z_A (a nozzle whose coupling collar turns to
+  /// engage the lugs; the roll estimate, resting on the lugs, is the noisiest part of the pose).
+  bool align_roll = true;
+  /// true: from the switch to kInsert on, the servo ignores new estimates and goes on with the
+  /// adaptor pose (base frame) of the switch (a parked adaptor, whose pose in the base frame does
+  /// not change, while the nozzle hides it and the view grows too oblique to trust).
+  bool blind_insert = false;
+  Ur10Joints max_joint_speed_radps =  ///< joint-speed caps q_dot_max, rad/s (> 0)
       Ur10Joints(ur10::kMaxJointSpeed_radps.data());
 };
 
@@ -115,6 +127,7 @@ class VisualServo {
   Eigen::Isometry3d X_FC_;
   Eigen::Isometry3d X_FN_;
   VisualServoPhase phase_ = VisualServoPhase::kApproach;
+  std::optional<Eigen::Isometry3d> X_BA_latched_;  ///< blind_insert: adaptor at the switch, m
   double last_position_error_m_ = 0.0;
   double last_angle_error_rad_ = 0.0;
 };

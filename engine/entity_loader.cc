@@ -203,6 +203,7 @@ void load_entity(const ConfigNode& item, const std::string& base_dir, const Exte
     const ConfigNode params = item.child_or_null("params");
     params.expect_map();
     entity.params = type->resolve_params(params, scenario);
+    if (type->parts) entity.parts = type->parts(entity.params);
   } else {
     entity.shape = load_shape(item.child("shape"), base_dir);
     entity.mass_kg = item.get<double>("mass_kg", 0.0);

@@ -31,6 +31,10 @@ struct ModelType {
   std::function<std::vector<ParamRow>()> describe;
   /// Adds the model's bodies (named "ENTITY/PART"), constraints and force callbacks.
   std::function<void(const EntitySpec& entity, const Scenario& scenario, World& world)> build;
+  /// The PART names (without "ENTITY/") of exactly the bodies `build` adds for these resolved
+  /// params, in build order. The loader stores them in EntitySpec::parts, so that a mount on a
+  /// part the model does not have is refused at load time. Optional: unset = not known.
+  std::function<std::vector<std::string>(const ParamSet& params)> parts;
   /// Only for a model that flies the world frame through the air (a tanker, see
   /// AirMass::set_frame_motion): the true airspeed its resolved params give, m/s. The loader uses
   /// it to refuse Dryden turbulence without a mean airspeed before the run.

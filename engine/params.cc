@@ -181,6 +181,18 @@ void ParseVisitor::entity(const char* key, std::string& value,
                            "' is a single shape and has no parts; write just '" + entity_name +
                            "'");
   }
+  // A part the model does not build used to load and fail at the run's start, after the run
+  // had written its first files.
+  if (allow_part && value.find('/') != std::string::npos && !entity->parts.empty()) {
+    const std::string part = value.substr(value.find('/') + 1);
+    if (std::find(entity->parts.begin(), entity->parts.end(), part) == entity->parts.end()) {
+      std::vector<std::string> full;
+      for (const auto& p : entity->parts) full.push_back(entity_name + "/" + p);
+      node().child(key).fail("entity '" + entity_name + "' (" + entity->model + ") has no part '" +
+                             part + "'" + did_you_mean(value, full) +
+                             "; its parts: " + joined(entity->parts, ", "));
+    }
+  }
 }
 
 void ParseVisitor::material(const char* key, std::string& value, const char*) {

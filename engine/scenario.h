@@ -161,6 +161,9 @@ struct EntitySpec {
   Eigen::Vector3d linear_velocity_mps = Eigen::Vector3d::Zero();     ///< initial, world frame
   Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();  ///< initial, world frame
   std::optional<MotionSpec> motion;  ///< set for scripted (kinematic) entities
+  /// Model entities whose type declares ModelType::parts: the PART names of its bodies
+  /// ("ENTITY/PART"), from the resolved params; empty otherwise (shape entities, unknown parts).
+  std::vector<std::string> parts;
 };
 
 /// A sensor entry: common keys here; the type's own keys, resolved, in `params`.

@@ -59,13 +59,22 @@ void add_part(World& world, const EntitySpec& entity, const std::string& part,
   world.add_body(std::move(body));
 }
 
+constexpr const char* kAirframe = "airframe";
+constexpr const char* kRecess = "recess";
+constexpr const char* kDoor = "door";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const B737RefuelPanelParams&) {
+  return {kAirframe, kRecess, kDoor};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const B737RefuelPanelParams& p = entity.params.get<B737RefuelPanelParams>();
   const bool mirror = p.side == "left";
-  add_part(world, entity, "airframe", "b737_lower_fuselage_wing_root.gltf", mirror,
+  add_part(world, entity, kAirframe, "b737_lower_fuselage_wing_root.gltf", mirror,
            p.airframe_material, scenario);
-  add_part(world, entity, "recess", "b737_refuel_recess.gltf", mirror, p.recess_material, scenario);
-  add_part(world, entity, "door", "b737_refuel_door.gltf", mirror, p.door_material, scenario);
+  add_part(world, entity, kRecess, "b737_refuel_recess.gltf", mirror, p.recess_material, scenario);
+  add_part(world, entity, kDoor, "b737_refuel_door.gltf", mirror, p.door_material, scenario);
 }
 
 }  // namespace
@@ -77,6 +86,7 @@ ModelType b737_refuel_panel_model_type() {
       "737-class lower fuselage, wing root and wing with the open refuelling panel (glTF)";
   declare_params<B737RefuelPanelParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<B737RefuelPanelParams>()); };
   return type;
 }
 

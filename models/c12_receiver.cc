@@ -173,6 +173,15 @@ void add_part(World& world, const EntitySpec& entity, const std::string& part,
                     entity, motion, scenario);
 }
 
+constexpr const char* kAirframe = "airframe";
+constexpr const char* kNacelles = "nacelles";
+constexpr const char* kExhausts = "exhausts";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const C12ReceiverParams&) {
+  return {kAirframe, kNacelles, kExhausts};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const C12ReceiverParams& p = entity.params.get<C12ReceiverParams>();
   const auto tanker = world.port<TankerPort>(p.tanker);
@@ -181,10 +190,10 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const Eigen::Isometry3d X_WT = world.state(tanker->body).pose();
   const MotionSpec motion =
       p.approach == "closure" ? closure_motion(p, X_WT) : out_and_back_motion(p, X_WT);
-  add_part(world, entity, "airframe", "c12_receiver.gltf", p.airframe_material, motion, scenario);
-  add_part(world, entity, "nacelles", "c12_receiver_nacelles.gltf", p.engine_material, motion,
+  add_part(world, entity, kAirframe, "c12_receiver.gltf", p.airframe_material, motion, scenario);
+  add_part(world, entity, kNacelles, "c12_receiver_nacelles.gltf", p.engine_material, motion,
            scenario);
-  add_part(world, entity, "exhausts", "c12_receiver_exhausts.gltf", p.exhaust_material, motion,
+  add_part(world, entity, kExhausts, "c12_receiver_exhausts.gltf", p.exhaust_material, motion,
            scenario);
 }
 
@@ -198,6 +207,7 @@ ModelType c12_receiver_model_type() {
       "flying seed 002 Sec. 3.8's out-and-back approaches";
   declare_params<C12ReceiverParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<C12ReceiverParams>()); };
   return type;
 }
 

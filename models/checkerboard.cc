@@ -104,6 +104,14 @@ void add_part(World& world, const std::string& name, btCollisionShape* shape,
   world.add_body(std::move(body));
 }
 
+constexpr const char* kLight = "light";
+constexpr const char* kDark = "dark";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const CheckerboardParams&) {
+  return {kLight, kDark};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const CheckerboardParams& p = entity.params.get<CheckerboardParams>();
   const int cols = p.squares[0], rows = p.squares[1];
@@ -137,9 +145,9 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
       dark_shape->addChildShape(to_bt(X), tile_shape);
     }
   }
-  add_part(world, entity.name + "/light", world.own_shape(std::move(board_shape)), board_mesh,
+  add_part(world, entity.name + "/" + kLight, world.own_shape(std::move(board_shape)), board_mesh,
            p.light_material, entity, scenario);
-  add_part(world, entity.name + "/dark", world.own_shape(std::move(dark_shape)), dark_mesh,
+  add_part(world, entity.name + "/" + kDark, world.own_shape(std::move(dark_shape)), dark_mesh,
            p.dark_material, entity, scenario);
 }
 
@@ -151,6 +159,7 @@ ModelType checkerboard_model_type() {
   type.description = "camera calibration target: light board with dark square tiles (OpenCV)";
   declare_params<CheckerboardParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<CheckerboardParams>()); };
   return type;
 }
 

@@ -42,13 +42,27 @@ void add_static_box(World& world, const std::string& name, const Eigen::Isometry
   world.add_body(std::move(body));
 }
 
+constexpr const char* kFloor = "floor";
+constexpr const char* kWallFront = "wall_front";
+constexpr const char* kWallBack = "wall_back";
+constexpr const char* kWallLeft = "wall_left";
+constexpr const char* kWallRight = "wall_right";
+constexpr const char* kCeiling = "ceiling";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const ConferenceRoomParams& p) {
+  std::vector<std::string> out = {kFloor, kWallFront, kWallBack, kWallLeft, kWallRight};
+  if (p.ceiling) out.push_back(kCeiling);
+  return out;
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const ConferenceRoomParams& p = entity.params.get<ConferenceRoomParams>();
   const Eigen::Isometry3d X_WR = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
   ShapeSpec plane;
   plane.kind = ShapeSpec::Kind::kPlane;
   BodySpec floor;
-  floor.name = entity.name + "/floor";
+  floor.name = entity.name + "/" + kFloor;
   floor.shape = make_collision_shape(plane, false, world).shape;
   floor.X_WB = X_WR;
   floor.material = scenario.materials.at(p.floor_material);
@@ -61,16 +75,16 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const double t = p.wall_thickness_m;
   const double hx = 0.5 * p.length_m, hy = 0.5 * p.width_m, hz = 0.5 * p.height_m;
   const std::string& wall = p.wall_material;
-  add_static_box(world, entity.name + "/wall_front", X_WR, {hx + 0.5 * t, 0, hz},
+  add_static_box(world, entity.name + "/" + kWallFront, X_WR, {hx + 0.5 * t, 0, hz},
                  {t, p.width_m + 2 * t, p.height_m}, wall, scenario);
-  add_static_box(world, entity.name + "/wall_back", X_WR, {-hx - 0.5 * t, 0, hz},
+  add_static_box(world, entity.name + "/" + kWallBack, X_WR, {-hx - 0.5 * t, 0, hz},
                  {t, p.width_m + 2 * t, p.height_m}, wall, scenario);
-  add_static_box(world, entity.name + "/wall_left", X_WR, {0, hy + 0.5 * t, hz},
+  add_static_box(world, entity.name + "/" + kWallLeft, X_WR, {0, hy + 0.5 * t, hz},
                  {p.length_m, t, p.height_m}, wall, scenario);
-  add_static_box(world, entity.name + "/wall_right", X_WR, {0, -hy - 0.5 * t, hz},
+  add_static_box(world, entity.name + "/" + kWallRight, X_WR, {0, -hy - 0.5 * t, hz},
                  {p.length_m, t, p.height_m}, wall, scenario);
   if (p.ceiling) {
-    add_static_box(world, entity.name + "/ceiling", X_WR, {0, 0, p.height_m + 0.5 * t},
+    add_static_box(world, entity.name + "/" + kCeiling, X_WR, {0, 0, p.height_m + 0.5 * t},
                    {p.length_m + 2 * t, p.width_m + 2 * t, t}, wall, scenario);
   }
 }
@@ -83,6 +97,7 @@ ModelType conference_room_model_type() {
   type.description = "90 x 44 ft indoor range of seed 000: floor plane and four walls";
   declare_params<ConferenceRoomParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<ConferenceRoomParams>()); };
   return type;
 }
 

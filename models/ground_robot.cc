@@ -185,6 +185,15 @@ std::size_t add_part(World& world, const std::string& name, const ShapeSpec& sha
   return world.add_body(std::move(body));
 }
 
+constexpr const char* kBase = "base";
+constexpr const char* kTurret = "turret";
+constexpr const char* kHead = "head";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const GroundRobotParams&) {
+  return {kBase, kTurret, kHead};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const GroundRobotParams& p = entity.params.get<GroundRobotParams>();
   const Eigen::Isometry3d X_WR =
@@ -197,7 +206,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   box.kind = ShapeSpec::Kind::kBox;
   box.size_m = p.base_size_m;
   const double base_z = 0.5 * p.base_size_m.z();
-  const std::size_t base = add_part(world, entity.name + "/base", box, p.base_mass_kg,
+  const std::size_t base = add_part(world, entity.name + "/" + kBase, box, p.base_mass_kg,
                                     X_WR * Eigen::Translation3d(0, 0, base_z), skid,
                                     p.body_material, make_box_mesh(p.base_size_m));
 
@@ -207,7 +216,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   disc.length_m = kTurretHeight;
   const double turret_z = p.base_size_m.z() + 0.5 * kTurretHeight;
   const std::size_t turret =
-      add_part(world, entity.name + "/turret", disc, kTurretMass,
+      add_part(world, entity.name + "/" + kTurret, disc, kTurretMass,
                X_WR * Eigen::Translation3d(0, 0, turret_z), material, p.body_material,
                make_cylinder_mesh(kTurretRadius, kTurretHeight, 24));
 
@@ -217,7 +226,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const double head_low_z =
       p.base_size_m.z() + kTurretHeight + p.lift_min_height_m + 0.5 * kHeadSize.z();
   const std::size_t head =
-      add_part(world, entity.name + "/head", head_box, kHeadMass,
+      add_part(world, entity.name + "/" + kHead, head_box, kHeadMass,
                X_WR * Eigen::Translation3d(0, 0, head_low_z + p.lift_initial_m), material,
                p.body_material, make_box_mesh(kHeadSize));
 
@@ -273,6 +282,7 @@ ModelType ground_robot_model_type() {
       "seed 000 Fig. 9-11 robot: differential-drive base, +-90 deg turret, 0.508 m scissor lift";
   declare_params<GroundRobotParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<GroundRobotParams>()); };
   return type;
 }
 

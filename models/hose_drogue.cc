@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/air_mass.h"
 #include "engine/bullet_convert.h"
@@ -174,6 +175,28 @@ class HoseAerodynamics {
   std::shared_ptr<const AirMass> air_;
 };
 
+constexpr const char* kDrogue = "drogue";
+constexpr const char* kCanopyRing = "canopy_ring";
+constexpr const char* kCanopy = "canopy";
+constexpr const char* kReel = "reel";
+
+// Hose link k's PART name: link_00, link_01, ...
+std::string link_part(std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "link_%02zu", k);
+  return name;
+}
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts): one link per
+// hose_chain() link length.
+std::vector<std::string> parts(const HoseDrogueParams& p) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < hose_chain(p).link_lengths_m.size(); ++k) out.push_back(link_part(k));
+  for (const char* part : {kDrogue, kCanopyRing, kCanopy}) out.push_back(part);
+  if (p.reel_take_up) out.push_back(kReel);
+  return out;
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const HoseDrogueParams& p = entity.params.get<HoseDrogueParams>();
   const auto tanker = world.port<TankerPort>(p.tanker);
@@ -206,9 +229,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     const double l = chain.link_lengths_m[k], r = p.outer_radius_m;
     const double m = p.linear_density_kgpm * l;
     BodySpec link;
-    char name[32];
-    std::snprintf(name, sizeof name, "/link_%02zu", k);
-    link.name = entity.name + name;
+    link.name = entity.name + "/" + link_part(k);
     link.shape = world.own_shape(std::make_unique<btCylinderShapeX>(btVector3(
         static_cast<btScalar>(l / 2), static_cast<btScalar>(r), static_cast<btScalar>(r))));
     link.kind = BodyKind::kDynamic;
@@ -243,7 +264,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
                                       btVector3(static_cast<btScalar>(body_length / 2), 0, 0)),
                           coupler);
   BodySpec drogue;
-  drogue.name = entity.name + "/drogue";
+  drogue.name = entity.name + "/" + kDrogue;
   drogue.shape = world.own_shape(std::move(compound));
   drogue.kind = BodyKind::kDynamic;
   drogue.mass_kg = p.drogue_mass_kg;
@@ -257,10 +278,10 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const Eigen::Isometry3d X_DR(Eigen::Translation3d(port->ring_offset_m, 0, 0));
   std::size_t ring = 0;
   for (auto [part, asset, material] :
-       {std::tuple{"/canopy_ring", "ma3_canopy_ring.gltf", p.ring_material},
-        {"/canopy", "ma3_canopy.gltf", p.canopy_material}}) {
+       {std::tuple{kCanopyRing, "ma3_canopy_ring.gltf", p.ring_material},
+        {kCanopy, "ma3_canopy.gltf", p.canopy_material}}) {
     BodySpec b;
-    b.name = entity.name + part;
+    b.name = entity.name + "/" + part;
     b.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.01)));
     b.kind = BodyKind::kAttached;
     b.attached_to = port->drogue_body;
@@ -280,7 +301,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     const Eigen::Matrix3d R_TS =
         Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     BodySpec reel;
-    reel.name = entity.name + "/reel";
+    reel.name = entity.name + "/" + kReel;
     reel.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.1)));
     reel.kind = BodyKind::kDynamic;
     reel.mass_kg = p.reel_mass_kg;
@@ -369,6 +390,7 @@ ModelType hose_drogue_model_type() {
   type.description = "refuelling hose (rigid links, aero loads) and MA-3 drogue behind a tanker";
   declare_params<HoseDrogueParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<HoseDrogueParams>()); };
   return type;
 }
 

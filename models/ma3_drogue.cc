@@ -44,15 +44,24 @@ std::size_t add_part(World& world, const EntitySpec& entity, const std::string& 
                            material, entity, motion, scenario);
 }
 
+constexpr const char* kCanopyRing = "canopy_ring";
+constexpr const char* kCanopy = "canopy";
+constexpr const char* kCentreBody = "centre_body";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const Ma3DrogueParams&) {
+  return {kCanopyRing, kCanopy, kCentreBody};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const Ma3DrogueParams& p = entity.params.get<Ma3DrogueParams>();
   const double scale = p.outer_diameter_m / kAuthoredDiameterM;
   const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
                                            p.motion_random_phase, scenario.seed, entity.name);
-  const std::size_t ring = add_part(world, entity, "canopy_ring", "ma3_canopy_ring.gltf", scale,
+  const std::size_t ring = add_part(world, entity, kCanopyRing, "ma3_canopy_ring.gltf", scale,
                                     p.ring_material, motion, scenario);
-  add_part(world, entity, "canopy", "ma3_canopy.gltf", scale, p.canopy_material, motion, scenario);
-  add_part(world, entity, "centre_body", "ma3_centre_body.gltf", scale, p.centre_body_material,
+  add_part(world, entity, kCanopy, "ma3_canopy.gltf", scale, p.canopy_material, motion, scenario);
+  add_part(world, entity, kCentreBody, "ma3_centre_body.gltf", scale, p.centre_body_material,
            motion, scenario);
   const double r_out = 0.5 * p.outer_diameter_m;
   world.set_port(entity.name, std::make_shared<DrogueTarget>(DrogueTarget{
@@ -67,6 +76,7 @@ ModelType ma3_drogue_model_type() {
   type.description = "MA-3 drogue meshes (glTF): retro canopy ring, canopy, centre body";
   declare_params<Ma3DrogueParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<Ma3DrogueParams>()); };
   return type;
 }
 

@@ -50,6 +50,14 @@ Eigen::Isometry3d along_x(double x) {
   return X;
 }
 
+constexpr const char* kRings = "rings";
+constexpr const char* kRods = "rods";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const MockDrogueParams&) {
+  return {kRings, kRods};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const MockDrogueParams& p = entity.params.get<MockDrogueParams>();
   const double r_out = 0.5 * p.outer_diameter_m, r_in_ring = 0.5 * p.inner_ring_diameter_m;
@@ -95,7 +103,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const MotionSpec motion = plane_movement(p.motion_amplitude_m, p.motion_rate_hz,
                                            p.motion_random_phase, scenario.seed, entity.name);
   const std::size_t rings_body =
-      add_scripted_part(world, entity.name + "/rings", world.own_shape(std::move(rings)),
+      add_scripted_part(world, entity.name + "/" + kRings, world.own_shape(std::move(rings)),
                         rings_mesh, p.tape_material, entity, motion, scenario);
   const double r_centre_body = 0.5 * p.inner_ring_diameter_m;
   world.set_port(entity.name,
@@ -104,7 +112,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
                      r_out,
                      {{r_out, r_out - p.tape_width_m, 0.0},
                       {r_centre_body, r_centre_body - p.tape_width_m, p.centre_body_offset_m}}}));
-  add_scripted_part(world, entity.name + "/rods", world.own_shape(std::move(rods)), rods_mesh,
+  add_scripted_part(world, entity.name + "/" + kRods, world.own_shape(std::move(rods)), rods_mesh,
                     p.rod_material, entity, motion, scenario);
 }
 
@@ -117,6 +125,7 @@ ModelType mock_drogue_model_type() {
       "seed 000 Fig. 12 drogue mock-up: two retro-reflective rings and three rods, plane movement";
   declare_params<MockDrogueParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<MockDrogueParams>()); };
   return type;
 }
 

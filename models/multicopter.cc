@@ -251,6 +251,17 @@ void add_airframe(const MulticopterParams& p, const std::vector<RotorGeometry>& 
   }
 }
 
+constexpr const char* kBody = "body";
+constexpr const char* kRotors = "rotors";
+constexpr const char* kMarkers = "markers";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const MulticopterParams& p) {
+  std::vector<std::string> out = {kBody, kRotors};
+  if (p.markers.enabled) out.push_back(kMarkers);
+  return out;
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const MulticopterParams& p = entity.params.get<MulticopterParams>();
   auto port = std::make_shared<MulticopterPort>();
@@ -266,7 +277,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   auto rotor_mesh = std::make_shared<TriangleMesh>();
   add_airframe(p, rotors, world, *compound, *mesh, *rotor_mesh);
   BodySpec body;
-  body.name = entity.name + "/body";
+  body.name = entity.name + "/" + kBody;
   body.shape = world.own_shape(std::move(compound));
   body.kind = BodyKind::kDynamic;
   body.mass_kg = p.mass_kg;
@@ -284,7 +295,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   rigid->setFlags(rigid->getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   // The rotor discs in their own material ride on the body (they collide as part of its shape).
   BodySpec discs;
-  discs.name = entity.name + "/rotors";
+  discs.name = entity.name + "/" + kRotors;
   discs.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.01)));
   discs.kind = BodyKind::kAttached;
   discs.attached_to = port->body;
@@ -300,7 +311,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
       append_mesh(*marker_mesh, make_sphere_mesh(p.markers.radius_m, 24),
                   Eigen::Isometry3d(Eigen::Translation3d(c)));
     BodySpec markers;
-    markers.name = entity.name + "/markers";
+    markers.name = entity.name + "/" + kMarkers;
     markers.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.01)));
     markers.kind = BodyKind::kAttached;
     markers.attached_to = port->body;
@@ -339,6 +350,7 @@ ModelType multicopter_model_type() {
       "seed 004 multicopter (4/6/8 rotors, x or plus): rigid body flown by rotor speed commands";
   declare_params<MulticopterParams>(type, multicopter_preset("hexacopter"));
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<MulticopterParams>()); };
   return type;
 }
 

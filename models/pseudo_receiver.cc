@@ -87,6 +87,16 @@ MotionSpec approach_motion(const PseudoReceiverParams& p, const EntitySpec& enti
   return motion;
 }
 
+constexpr const char* kAirframe = "airframe";
+constexpr const char* kFrame = "frame";
+constexpr const char* kEngine = "engine";
+constexpr const char* kExhaust = "exhaust";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const PseudoReceiverParams&) {
+  return {kAirframe, kFrame, kEngine, kExhaust};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const PseudoReceiverParams& p = entity.params.get<PseudoReceiverParams>();
   const double h = p.platform_height_m;  // the IMU sits on the platform: entity origin
@@ -117,10 +127,10 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
     add_scripted_part(world, entity.name + "/" + part, world.own_shape(std::move(piece.shape)),
                       piece.mesh, material, entity, motion, scenario);
   };
-  add("airframe", airframe, p.pattern_material);
-  add("frame", frame, p.frame_material);
-  add("engine", engine, p.engine_material);
-  add("exhaust", exhaust, p.exhaust_material);
+  add(kAirframe, airframe, p.pattern_material);
+  add(kFrame, frame, p.frame_material);
+  add(kEngine, engine, p.engine_material);
+  add(kExhaust, exhaust, p.exhaust_material);
 }
 
 }  // namespace
@@ -132,6 +142,7 @@ ModelType pseudo_receiver_model_type() {
       "seed 003's ground target: wagon, platform, patterned body and 1.842 m wing, warm engine";
   declare_params<PseudoReceiverParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<PseudoReceiverParams>()); };
   return type;
 }
 

@@ -109,6 +109,13 @@ class Autopilot {
   std::optional<std::size_t> bow_wave_;  // its source in the air, when enabled
 };
 
+constexpr const char* kBody = "body";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const ReceiverAircraftParams&) {
+  return {kBody};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const ReceiverAircraftParams& p = entity.params.get<ReceiverAircraftParams>();
   auto compound = std::make_unique<btCompoundShape>();
@@ -138,7 +145,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   append_mesh(*mesh, make_cylinder_mesh(p.probe_radius_m, probe_length, 12), probe);
 
   BodySpec body;
-  body.name = entity.name + "/body";
+  body.name = entity.name + "/" + kBody;
   body.shape = world.own_shape(std::move(compound));
   body.kind = BodyKind::kDynamic;
   body.mass_kg = p.mass_kg;
@@ -173,6 +180,7 @@ ModelType receiver_aircraft_model_type() {
   type.description = "probe-equipped receiver: rigid body, first-order velocity/attitude autopilot";
   declare_params<ReceiverAircraftParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<ReceiverAircraftParams>()); };
   return type;
 }
 

@@ -47,6 +47,13 @@ Eigen::Isometry3d refuelling_adaptor_initial_X_WA(const EntitySpec& adaptor,
 
 namespace {
 
+constexpr const char* kBody = "body";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const RefuellingAdaptorParams&) {
+  return {kBody};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const RefuellingAdaptorParams& p = entity.params.get<RefuellingAdaptorParams>();
   auto mesh = std::make_shared<TriangleMesh>(
@@ -57,7 +64,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   shape.mesh = mesh;
   BodySpec body;
   body.name =
-      entity.name + "/body";  // ENTITY/PART, as every model's bodies (a sensor can ride on it)
+      entity.name + "/" + kBody;  // ENTITY/PART, as every model's bodies (a sensor can ride on it)
   body.shape = make_collision_shape(shape, false, world).shape;
   body.kind = BodyKind::kStatic;
   body.X_WB = refuelling_adaptor_initial_X_WA(entity, scenario);  // frame A is the body frame
@@ -75,6 +82,7 @@ ModelType refuelling_adaptor_model_type() {
   type.description = "MS24484-5-class 2.5 in pressure refuelling adaptor (glTF), frame A";
   declare_params<RefuellingAdaptorParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<RefuellingAdaptorParams>()); };
   return type;
 }
 

@@ -224,6 +224,16 @@ std::size_t add_part(World& world, const std::string& name, std::unique_ptr<btCo
   return index;
 }
 
+constexpr const char* kYawLink = "yaw_link";
+constexpr const char* kPitchLink = "pitch_link";
+constexpr const char* kInnerStage = "inner_stage";
+constexpr const char* kOuterStage = "outer_stage";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const RefuellingBoomParams&) {
+  return {kYawLink, kPitchLink, kInnerStage, kOuterStage};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const RefuellingBoomParams& p = entity.params.get<RefuellingBoomParams>();
   const RefuellingBoomGeometry g = refuelling_boom_geometry(p);
@@ -246,17 +256,18 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   bodies.parent = *parent;
   const double half = 0.5 * kBoomBracketSize_m;
   bodies.yaw_link =
-      add_part(world, entity.name + "/yaw_link",
+      add_part(world, entity.name + "/" + kYawLink,
                std::make_unique<btBoxShape>(btVector3(half, half, half)), p.yaw_link_mass_kg,
                g.yaw_link_inertia_kgm2, X_WY, parent_state, scenario, p, bracket_mesh(0.0));
   const double xc = g.pitch_body_com_m;
-  bodies.pitch_link = add_part(
-      world, entity.name + "/pitch_link", std::make_unique<btBoxShape>(btVector3(half, half, half)),
-      g.pitch_body_mass_kg, g.pitch_body_inertia_kgm2, X_WPitch * along_x(xc), parent_state,
-      scenario, p, bracket_mesh(-xc));
+  bodies.pitch_link =
+      add_part(world, entity.name + "/" + kPitchLink,
+               std::make_unique<btBoxShape>(btVector3(half, half, half)), g.pitch_body_mass_kg,
+               g.pitch_body_inertia_kgm2, X_WPitch * along_x(xc), parent_state, scenario, p,
+               bracket_mesh(-xc));
   const double d = g.inner_body_com_to_tip_m, r_inner = 0.5 * p.inner_diameter_m;
   bodies.inner_stage = add_part(
-      world, entity.name + "/inner_stage",
+      world, entity.name + "/" + kInnerStage,
       std::make_unique<btCylinderShapeX>(btVector3(0.5 * g.inner_length_m, r_inner, r_inner)),
       g.inner_body_mass_kg, g.inner_body_inertia_kgm2,
       X_WPitch * along_x(p.initial_extension_m - d), parent_state, scenario, p,
@@ -264,7 +275,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
 
   // The outer stage is clamped in the pitch bracket: one rigid body with it, drawn on its own.
   BodySpec outer;
-  outer.name = entity.name + "/outer_stage";
+  outer.name = entity.name + "/" + kOuterStage;
   outer.shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(0.01)));
   outer.kind = BodyKind::kAttached;
   outer.attached_to = bodies.pitch_link;
@@ -330,6 +341,7 @@ ModelType refuelling_boom_model_type() {
       "seed 004 Sec. 3.1 boom: 1-2 m two-stage carbon rod, yaw/pitch/extension servo motors";
   declare_params<RefuellingBoomParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<RefuellingBoomParams>()); };
   return type;
 }
 

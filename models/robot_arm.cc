@@ -314,6 +314,17 @@ std::size_t add_part(World& world, const std::string& name, TriangleMesh mesh, B
   return world.add_body(std::move(body));
 }
 
+constexpr const char* kCamera = "camera";
+constexpr const char* kNozzle = "nozzle";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const RobotArmParams&) {
+  std::vector<std::string> out(kRobotArmLinkNames.begin(), kRobotArmLinkNames.end());
+  out.push_back(kCamera);
+  out.push_back(kNozzle);
+  return out;
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const RobotArmParams& p = entity.params.get<RobotArmParams>();
   const Eigen::Isometry3d X_WB = pose_from_xyz_rpy_deg(entity.pose.xyz_m, entity.pose.rpy_deg);
@@ -340,12 +351,12 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   X_housing.translation() = Eigen::Vector3d(-0.5 * kCameraHousing.x(), 0, 0);
   append_mesh(camera_mesh, make_box_mesh(kCameraHousing), X_housing);
   const std::size_t camera =
-      add_part(world, entity.name + "/camera", std::move(camera_mesh), BodyKind::kKinematic,
+      add_part(world, entity.name + "/" + kCamera, std::move(camera_mesh), BodyKind::kKinematic,
                X_WB * X_BL[6] * port->X_FC, scenario, p.body_material);
   TriangleMesh nozzle_mesh;
   add_housing(nozzle_mesh, -0.5 * p.nozzle_length_m, 0.5 * p.nozzle_diameter_m, p.nozzle_length_m);
   const std::size_t nozzle =
-      add_part(world, entity.name + "/nozzle", std::move(nozzle_mesh), BodyKind::kKinematic,
+      add_part(world, entity.name + "/" + kNozzle, std::move(nozzle_mesh), BodyKind::kKinematic,
                X_WB * X_BL[6] * port->X_FN, scenario, p.nozzle_material);
 
   world.set_port(entity.name, port);
@@ -365,6 +376,7 @@ ModelType robot_arm_model_type() {
       "flange, driven by joint-rate commands";
   declare_params<RobotArmParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<RobotArmParams>()); };
   return type;
 }
 

@@ -59,6 +59,13 @@ TriangleMesh tanker_mesh(const Eigen::Vector3d& hose_exit) {
   return mesh;
 }
 
+constexpr const char* kBody = "body";
+
+// The PART names of the bodies build() adds, in build order (ModelType::parts).
+std::vector<std::string> parts(const TankerParams&) {
+  return {kBody};
+}
+
 void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   const TankerParams& p = entity.params.get<TankerParams>();
   const double yaw = deg_to_rad(90.0 - p.heading_deg);
@@ -89,7 +96,7 @@ void build(const EntitySpec& entity, const Scenario& scenario, World& world) {
   btCollisionShape* shape = world.own_shape(std::make_unique<btSphereShape>(btScalar(1.0)));
   std::shared_ptr<const TriangleMesh> visual;
   if (p.mesh) visual = std::make_shared<const TriangleMesh>(tanker_mesh(p.hose_exit_xyz_m));
-  const std::size_t body = add_scripted_part(world, entity.name + "/body", shape, visual,
+  const std::size_t body = add_scripted_part(world, entity.name + "/" + kBody, shape, visual,
                                              p.body_material, level, MotionSpec{}, scenario);
   world.set_port(entity.name, std::make_shared<TankerPort>(TankerPort{body, p.hose_exit_xyz_m}));
 }
@@ -102,6 +109,7 @@ ModelType tanker_model_type() {
   type.description = "tanker in straight, level flight: hose exit, ISA air, Dryden turbulence";
   declare_params<TankerParams>(type);
   type.build = build;
+  type.parts = [](const ParamSet& params) { return parts(params.get<TankerParams>()); };
   type.frame_airspeed_mps = [](const ParamSet& params) {
     return params.get<TankerParams>().airspeed_mps;
   };

@@ -33,7 +33,7 @@ vtr_library(vtr_perception circle_fit.cc drogue_centre.cc lidar_point_cloud.cc
   # seed 001 Eq. 10-13: constant-acceleration Kalman filter (issue 20)
   constant_acceleration_kalman.cc
   # seed 001 Sec. IV-B/IV-C: adaptor detection (classical / oracle), depth position, PnP pose
-  adaptor_detector.cc adaptor_depth.cc adaptor_pnp.cc
+  adaptor_detector.cc adaptor_depth.cc adaptor_face_plane.cc adaptor_pnp.cc
   )
 # opencv_core is public: the stereo headers take and return cv::Mat.
 target_link_libraries(vtr_perception PUBLIC vtr_interfaces Eigen3::Eigen opencv_core

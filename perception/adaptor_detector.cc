@@ -189,6 +189,8 @@ std::vector<cv::Point2d> radial_edge_points(const cv::Mat& grey_f, const cv::Rot
                                             const std::vector<double>& skip_dirs) {
   constexpr int kEdgeRays = 180;
   const double ds = 0.25 / (0.5 * std::max(e.size.width, e.size.height));
+  // cv::remap takes maps below SHRT_MAX; an outline that large is no adaptor face in any image.
+  if (!(std::isfinite(ds) && ds > 0.0 && (hi - lo) / ds < 8192.0)) return {};
   const int n = static_cast<int>(std::ceil((hi - lo) / ds)) + 1;
   cv::Mat map_x(kEdgeRays, n, CV_32FC1), map_y(kEdgeRays, n, CV_32FC1);
   for (int i = 0; i < kEdgeRays; ++i)
@@ -247,8 +249,12 @@ bool robust_ellipse_fit(const std::vector<cv::Point2d>& pts, cv::RotatedRect& ou
       if (keep[i]) use.emplace_back(pts[i]);
     if (use.size() < 12) return false;
     const cv::RotatedRect f = cv::fitEllipse(use);
+    // An ellipse much larger than its points' extent (nearly collinear points) is no outline.
+    const cv::Rect extent = cv::boundingRect(use);
+    const double reach = 2.0 * std::max(extent.width, extent.height) + 4.0;  // px
     if (!(std::isfinite(f.size.width) && std::isfinite(f.size.height) && f.size.width > 2.0 &&
-          f.size.height > 2.0 && std::isfinite(f.center.x) && std::isfinite(f.center.y)))
+          f.size.height > 2.0 && f.size.width <= reach && f.size.height <= reach &&
+          std::isfinite(f.center.x) && std::isfinite(f.center.y)))
       return false;
     out = f;
     const double a = 0.25 * (f.size.width + f.size.height);

@@ -13,37 +13,12 @@
 #include <stdexcept>
 #include <string>
 
-// Determinism of Open3D's ICP. Open3D 0.16 finds the correspondences of each ICP iteration in an
-// `omp parallel` region whose threads append their partial correspondence lists and squared-
-// error sums in an `omp critical` section, so the pair order, and the floating-point sums built
-// from it, change with thread timing. Those regions (and the point-to-plane normal-equation
-// reductions) carry no num_threads clause: they use the calling thread's OpenMP nthreads ICV, so
-// omp_set_num_threads(1) on this thread makes them sequential. Open3D offers no switch of its own
-// (utility::EstimateMaxThreads() only honours OMP_NUM_THREADS, a process-wide environment
-// variable). The runtime called must be the one libOpen3D.so uses, GNU libgomp (libgomp.so.1):
-// the two standard entry points are declared here rather than taken from <omp.h> with -fopenmp,
-// because clang (the asan preset) would then link its own libomp, a second runtime whose settings
-// Open3D never reads; perception/CMakeLists.txt links libgomp.so.1 explicitly for both compilers.
-extern "C" {
-void omp_set_num_threads(int num_threads);
-int omp_get_max_threads(void);
-}
+#include "perception/single_thread_openmp.h"
+
+// Determinism of Open3D's ICP: perception/single_thread_openmp.h.
 
 namespace vtr {
 namespace {
-
-// Runs Open3D's OpenMP regions started from this thread on one thread while alive; restores the
-// calling thread's previous setting afterwards (also when Open3D throws).
-class SingleThreadOpenMp {
- public:
-  SingleThreadOpenMp() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~SingleThreadOpenMp() { omp_set_num_threads(previous_); }
-  SingleThreadOpenMp(const SingleThreadOpenMp&) = delete;
-  SingleThreadOpenMp& operator=(const SingleThreadOpenMp&) = delete;
-
- private:
-  int previous_;
-};
 
 // Uniform double in [0, 1) from the top 53 bits of one 64-bit draw (no std:: distribution, whose
 // algorithm the standard leaves to the library).

@@ -97,6 +97,32 @@ void visit_params(ParamVisitor& v, GroundRefuelAdaptorParams& p) {
              "largest RMS reprojection error accepted")
         .above(0);
   });
+  v.choice("orientation", p.orientation, {"pnp_depth_normal", "pnp"},
+           "pnp_depth_normal: PnP's roll about the face normal with the normal of the plane "
+           "fitted to the face ring's aligned depth; pnp: PnP alone (its tilt is poor at oblique "
+           "views)");
+  v.group("face_plane", "the face-ring plane fitted to the aligned depth (its normal)", [&] {
+    v.integer("min_valid_pixels", p.face_plane.min_valid_pixels, "px",
+              "fewest inlier pixels for a plane")
+        .within(3, 10000000);
+    v.number("gate_margin_m", p.face_plane.gate_margin_m, "m",
+             "depths further than the ring's radius plus this from the median are left out")
+        .at_least(0);
+    v.number("max_normal_sigma_rad", p.max_normal_sigma_rad, "rad",
+             "a plane whose normal's standard error exceeds this is not used: PnP's orientation "
+             "as it is for that frame (far faces, few pixels)")
+        .above(0);
+    v.number("normal_gate_rad", p.normal_filter.gate_rad, "rad",
+             "a frame's normal further than this from the running estimate is an outlier")
+        .above(0);
+    v.number("normal_gain", p.normal_filter.gain, "",
+             "weight of a frame's normal in the running mean over frames (1: none)")
+        .within(1e-6, 1);
+    v.number("inlier_threshold_m_at_1m", p.face_plane.inlier_threshold_m_at_1m, "m",
+             "RANSAC inlier band at 1 m range; it scales with the square of the range like the "
+             "stereo depth error")
+        .above(0);
+  });
   v.group("kalman", "the Eq. 10-13 constant-acceleration filter of the position, in the arm base",
           [&] {
             v.number("process_sigma_mps2", p.kalman_process_sigma_mps2, "m/s^2",
@@ -127,6 +153,12 @@ void visit_params(ParamVisitor& v, GroundRefuelAdaptorParams& p) {
         .above(0);
     v.number("max_estimate_age_s", s.max_estimate_age_s, "s", "older estimates are not fresh")
         .above(0);
+    v.flag("align_roll", s.align_roll,
+           "servo the nozzle's roll about its axis onto the adaptor's lugs too; false: the axis "
+           "only (a coupling collar engages the lugs)");
+    v.flag("blind_insert", s.blind_insert,
+           "from the stand-off to the face, go on with the adaptor pose of the switch and ignore "
+           "new estimates (the adaptor is parked; the nozzle hides it)");
   });
   v.flag("end_when_mated", p.end_when_mated,
          "end the run once the servo reaches the mated phase (the nozzle at the face)");
@@ -196,7 +228,8 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
   GroundRefuelAdaptorPipeline(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
         params_(spec.params.get<GroundRefuelAdaptorParams>()),
-        temporal_(params_.filters.temporal_params) {
+        temporal_(params_.filters.temporal_params),
+        normal_filter_(params_.normal_filter) {
     sensor_ = runtime.find_sensor(params_.sensor);
     if (sensor_ == nullptr || sensor_->outputs().latest<RgbdFrame>() == nullptr)
       throw RunFailure("ground_refuel_adaptor: sensor '" + params_.sensor + "' is not rgbd");
@@ -213,7 +246,8 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
         << "t_s,frame,range_m,view_angle_deg,visible_px,detected,box_x_px,box_y_px,box_w_px,"
            "box_h_px,iou,depth_valid_px,est_x_m,est_y_m,est_z_m,kf_x_m,kf_y_m,kf_z_m,true_x_m,"
            "true_y_m,true_z_m,ade_m,le_m,kf_ade_m,kf_le_m,pnp,pnp_rms_px,pnp_position_error_m,"
-           "pnp_angle_error_deg,servo_phase,nozzle_offset_m\n";
+           "pnp_angle_error_deg,plane_inliers_px,normal_angle_error_deg,pose_angle_error_deg,"
+           "servo_phase,nozzle_offset_m\n";
   }
 
   const std::string& name() const override { return name_; }
@@ -263,6 +297,10 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
     m["pnp_position_error_m_p95"] = p95_or_null(pnp_position_);
     m["pnp_angle_error_deg_mean"] = mean_or_null(pnp_angle_);
     m["pnp_angle_error_deg_p95"] = p95_or_null(pnp_angle_);
+    m["normal_angle_error_deg_mean"] = mean_or_null(normal_angle_);
+    m["normal_angle_error_deg_p95"] = p95_or_null(normal_angle_);
+    m["pose_angle_error_deg_mean"] = mean_or_null(pose_angle_);
+    m["pose_angle_error_deg_p95"] = p95_or_null(pose_angle_);
     if (arm_) {
       const Eigen::Isometry3d X_WN = nozzle_in_world();
       const Eigen::Isometry3d X_WA = refuelling_adaptor_X_WA(world.state(adaptor_).pose());
@@ -358,7 +396,7 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
         << csv_number(p_true.norm()) << ',' << csv_number(view_angle_deg) << ',' << visible_px;
     if (!detection) {
       out << ",0,,,,,,,,,,,,," << csv_number(p_true.x()) << ',' << csv_number(p_true.y()) << ','
-          << csv_number(p_true.z()) << ",,,,,0,,,,";
+          << csv_number(p_true.z()) << ",,,,,0,,,,0,,";
       end_row(out);
       return;
     }
@@ -429,17 +467,52 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
       if (R_BA_) prior = X_BC.linear().transpose() * *R_BA_;
       pose = adaptor_pose_from_detection(*detection, K, prior, params_.pnp);
     }
+    // The face plane from the aligned depth: the normal that replaces PnP's tilt.
+    std::optional<AdaptorFacePlane> plane;
+    if (has_circle) {
+      AdaptorFacePlaneParams plane_params = params_.face_plane;
+      plane_params.depth_unit_m = frame.depth_unit_m;
+      plane = fit_adaptor_face_plane(depth, K, detection->ellipse_px, plane_params);
+    }
     if (pose) {
       const double position_error = (pose->p_CA_m - p_true).norm();
       const double angle_error =
           adaptor_symmetric_angle_rad(pose->R_CA, X_CA_true.linear()) * 180.0 / kPi;
       pnp_position_.push_back(position_error);
       pnp_angle_.push_back(angle_error);
-      R_BA_ = X_BC.linear() * pose->R_CA;
       out << ",1," << csv_number(pose->rms_reprojection_px) << ',' << csv_number(position_error)
           << ',' << csv_number(angle_error);
     } else {
       out << ",0,,,";
+    }
+    out << ',' << (plane ? plane->inlier_pixels : 0);
+    if (plane) {
+      const double normal_error =
+          std::acos(std::clamp(plane->normal_C.dot(X_CA_true.linear().col(2)), -1.0, 1.0)) * 180.0 /
+          kPi;
+      normal_angle_.push_back(normal_error);
+      out << ',' << csv_number(normal_error);
+    } else {
+      out << ',';
+    }
+    // The orientation used: PnP's, its tilt from the depth plane when asked and found.
+    std::optional<Eigen::Matrix3d> R_CA;
+    if (pose) {
+      R_CA = pose->R_CA;
+      if (params_.orientation == "pnp_depth_normal" && plane &&
+          plane->normal_sigma_rad <= params_.max_normal_sigma_rad) {
+        const Eigen::Vector3d n_B = normal_filter_.update(X_BC.linear() * plane->normal_C);
+        R_CA = adaptor_orientation_with_normal(*R_CA, X_BC.linear().transpose() * n_B);
+      }
+    }
+    if (R_CA) {
+      const double angle_error =
+          adaptor_symmetric_angle_rad(*R_CA, X_CA_true.linear()) * 180.0 / kPi;
+      pose_angle_.push_back(angle_error);
+      R_BA_ = X_BC.linear() * *R_CA;
+      out << ',' << csv_number(angle_error);
+    } else {
+      out << ',';
     }
     // The servo's estimate: the filtered position and the last orientation, both in B.
     if (kalman_ && R_BA_) {
@@ -497,6 +570,7 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
   std::shared_ptr<RobotArmPort> arm_;
   std::mt19937_64 oracle_gen_;
   TemporalDepthFilter temporal_;
+  AdaptorNormalFilter normal_filter_;
   std::unique_ptr<StreamedFile> estimates_;
   std::optional<std::uint64_t> last_color_;
   std::optional<Eigen::Isometry3d> X_WB_fixed_;
@@ -511,7 +585,8 @@ class GroundRefuelAdaptorPipeline final : public SimPipeline {
   bool mated_ = false;
   double mated_time_s_ = 0.0;
   std::int64_t frames_ = 0, visible_frames_ = 0, detected_ = 0, false_detections_ = 0;
-  std::vector<double> iou_, ade_, le_, kf_ade_, kf_le_, pnp_position_, pnp_angle_;
+  std::vector<double> iou_, ade_, le_, kf_ade_, kf_le_, pnp_position_, pnp_angle_, normal_angle_,
+      pose_angle_;
 };
 
 }  // namespace

@@ -2,10 +2,10 @@
 // camera (type: rgbd) on a robot arm (model: robot_arm) finds the pressure refuelling adaptor
 // (model: refuelling_adaptor), reads its position from the aligned depth inside the box, smooths
 // it with the Eq. 10-13 Kalman filter, takes its orientation from cv::solvePnP on the lugs and the
-// face ring, and a position-based visual servo drives the nozzle to it. Each colour frame is
-// scored against truth: ADE (Eq. 28), LE (Eq. 29), the box IoU, detection, the PnP pose error;
-// the run's end gives the nozzle-to-adaptor offset. Writes estimates.csv (one row per colour
-// frame) and metrics in summary.json.
+// face ring (its tilt replaced by the face-ring plane of the aligned depth), and a position-based
+// visual servo drives the nozzle to it. Each colour frame is scored against truth: ADE (Eq. 28), LE
+// (Eq. 29), the box IoU, detection, the PnP pose error; the run's end gives the nozzle-to-adaptor
+// offset. Writes estimates.csv (one row per colour frame) and metrics in summary.json.
 //
 // Frames: C the colour optical frame (x right, y down, z forward) at the image; A the adaptor
 // frame (interfaces/refuelling_adaptor.h); B the arm's base (with an arm) — the adaptor is parked,
@@ -19,6 +19,7 @@
 #include "engine/extensions.h"
 #include "perception/adaptor_depth.h"
 #include "perception/adaptor_detector.h"
+#include "perception/adaptor_face_plane.h"
 #include "perception/adaptor_pnp.h"
 #include "perception/constant_acceleration_kalman.h"
 #include "perception/depth_hole_filling.h"
@@ -49,6 +50,15 @@ struct GroundRefuelAdaptorParams {
   AdaptorDepthParams depth;
   GroundRefuelDepthFilters filters;
   AdaptorPnpParams pnp;
+  /// pnp_depth_normal: PnP's roll about the face normal, the normal from the face-ring plane of
+  /// the aligned depth (perception/adaptor_face_plane.h), smoothed over frames in B by
+  /// AdaptorNormalFilter; pnp: PnP alone.
+  std::string orientation = "pnp_depth_normal";
+  AdaptorFacePlaneParams face_plane;
+  AdaptorNormalFilterParams normal_filter;  ///< the normal's gated mean over frames, in B
+  /// A plane whose normal_sigma_rad exceeds this is not used (far faces, few pixels): PnP's
+  /// orientation as it is for that frame, rad.
+  double max_normal_sigma_rad = 0.01;
   double kalman_process_sigma_mps2 = 0.05;    ///< Eq. 10-13 per-frame acceleration change, m/s^2
   double kalman_measurement_sigma_m = 0.005;  ///< sqrt of R's diagonal (Eq. 13), m
   bool servo = true;                          ///< drive the arm (needs `arm`)

@@ -40,19 +40,19 @@ entities:
     model: refuelling_adaptor
     params: {panel_entity: aircraft, material: aluminium}   # face centre (0, -6.4985, 2.0920)
   - name: truck_deck
-    shape: {box: {size_m: [1.2, 1.2, 0.5]}}
-    pose: {xyz_m: [0, -5.6, 0.25]}
+    shape: {box: {size_m: [1.2, 1.2, 1.1]}}   # the service truck's raised lift deck
+    pose: {xyz_m: [0, -5.6, 0.55]}
     material: truck
   - name: arm
     model: robot_arm
-    pose: {xyz_m: [0, -5.6, 0.5]}     # on the deck
+    pose: {xyz_m: [0, -5.6, 1.1]}     # on the raised deck: the face 1.34 m away, within reach
     params:
       # The nozzle tip 1 m below the adaptor's face on its axis, pointing up it.
-      initial_joints_deg: [80.9197, -20.5133, 27.8077, 76.7803, -90.9452, 0]
+      initial_joints_deg: [80.9197, -0.5671, 59.102, -154.4603, 90.9452, 0]
       # The camera looks along the nozzle (optical axis parallel to it), rolled so that its
       # 0.18 m offset runs across the image's wide side: the face, perpendicular to the nozzle
       # at the end, is parallel to the image plane and images as a circle (8 deg right of the
-      # centre at 1.25 m, 24 deg at the stand-off).
+      # centre at 1.25 m, 18 deg at the 0.3 m stand-off).
       camera_rpy_deg: [90, -90, -90]
       body_material: arm_blue
       nozzle_material: brass
@@ -73,5 +73,10 @@ pipelines:
     adaptor: adaptor
     arm: arm
     detector: classical
-    classical: {min_distance_m: 0.15, max_distance_m: 2.5}
+    classical: {min_distance_m: 0.15, max_distance_m: 2.5,
+                min_template_score: 0.4, min_lug_score: 0.3}   # oblique views near the face
+    servo_params:
+      standoff_m: 0.3       # the camera sees the face at 18 deg there (0.18 m off the axis)
+      align_roll: false     # the nozzle's collar engages the lugs; the arm aligns the axis
+      blind_insert: true    # the last 0.3 m on the pose of the switch (the nozzle hides the face)
 record: {truth_rate_hz: 15}

@@ -15,11 +15,36 @@ target_compile_definitions(vtr_test_support PUBLIC
 # all of them; -Winvalid-pch with -Werror turns a mismatch into an error instead of a silent
 # slow path. VTR_TEST_PCH=OFF builds without it.
 option(VTR_TEST_PCH "Precompile tests/test_pch.h for the test programs" ON)
+# Flags of the test programs' own code (and of their PCH: GCC takes the optimisation level from
+# the PCH), not of the libraries they test, png_pixels or the fuzz replays; CPU-s measured on
+# the heaviest unity batches. Release: -O1 instead of -O2, 10-20 % less compile time, the unit
+# program's run time unchanged (the work is in the -O2 libraries; no -ffast-math, no FMA on
+# x86-64, so no reassociation or contraction at either level); vtr itself links no test code,
+# the goldens are its outputs. Sanitizers: the libFuzzer coverage
+# instrumentation (VTR_BUILD_FUZZ) serves only the fuzz targets, which link no test program code
+# (6 %), and UBSan on the test code itself costs 31 % more (VTR_TEST_UBSAN=ON keeps it): the
+# libraries keep both sanitizers, ASan stays on everywhere. Inline and template code that a test
+# file and a library both instantiate is linked once, possibly the test program's copy. -O0
+# halves the sanitizer compile time too but makes the unit suites 2.5 times slower (Eigen code
+# linked from the test files' copies), so the sanitizer build keeps -O1.
+option(VTR_TEST_UBSAN "UBSan on the test programs' own code too (VTR_SANITIZE)" OFF)
+set(vtr_test_program_options "")
+if(VTR_SANITIZE)
+  if(VTR_BUILD_FUZZ)
+    list(APPEND vtr_test_program_options -fno-sanitize=fuzzer-no-link)
+  endif()
+  if(NOT VTR_TEST_UBSAN)
+    list(APPEND vtr_test_program_options -fno-sanitize=undefined)
+  endif()
+elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND vtr_test_program_options $<$<CONFIG:RelWithDebInfo,Release>:-O1>)
+endif()
 if(VTR_TEST_PCH)
   add_library(vtr_test_pch OBJECT test_pch.cc)
   target_include_directories(vtr_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(vtr_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
   target_precompile_headers(vtr_test_pch PRIVATE test_pch.h)
+  target_compile_options(vtr_test_pch PRIVATE ${vtr_test_program_options})
 endif()
 
 # Label release-only: tests that the asan run leaves out (scripts/bootstrap.sh, CMakePresets.json:
@@ -80,10 +105,25 @@ set(vtr_release_only_dryden_turbulence_test
     TwoAltitudesTwoSeverities/DrydenLongRun.SigmaWithinFivePercentAndPsdFollowsTheFilters/3)
 set(vtr_release_only_ground_refuel_adaptor_pipeline_test
     # GroundRefuelAdaptor.OracleBoxAtOneMetre... and SameSeedSameEstimates: the same pipeline,
-    # detector and sensor under the sanitizers (six fixed views: 45 s under ASan)
-    GroundRefuelAdaptor.ClassicalDetectorFaceOnFromTwentyCentimetresToTwoMetres)
+    # detector and sensor under the sanitizers (six fixed views: 45 s under ASan); the servo's
+    # phases and the blind insertion under the sanitizers: VisualServo.* (controllers)
+    GroundRefuelAdaptor.ClassicalDetectorFaceOnFromTwentyCentimetresToTwoMetres
+    GroundRefuelAdaptor.ServoMatesFromFortyCentimetres)
 set(vtr_release_only_cli_test
     Cli.SigintEndsTheRunAsInterruptedWithCompleteFiles)  # Cli.SighupEndsARunLikeSigterm
+set(vtr_release_only_receiver_registration_test
+    # ReceiverRegistration.BothIcpMethodsRecoverTheCastPose (the chain, ICP, the box) and
+    # BoomLidar.SameSeedSameOutputsAndTheReportDrawsTheFigures (the box following the estimate,
+    # 31 frames per method): the same code under the sanitizers (this one took 16 s under ASan)
+    ReceiverRegistration.TheDynamicBoxFollowsWhereTheStaticBoxLosesTheReceiver)
+set(vtr_release_only_marker_pose_tracker_test
+    # MarkerPoseTracker.GateReturnsLastGoodPose: first frame, tracked frame, gated and passed
+    # frames through the same gate (this one repeats them for a second threshold: 8 s under ASan)
+    MarkerPoseTracker.GateThresholdIsTheParameter)
+set(vtr_release_only_calibration_images_command_test
+    # CalibrationImages.RecoversABarrelDistortedCamera: the same render-and-calibrate, k1 = -0.1
+    # instead of 0; PosesCoverTheImageAndRepeatWithTheSeed renders the k1 = 0 camera (6 s)
+    CalibrationImages.StereoCalibrateRecoversTheBaselineAndFocalLength)
 
 # vtr_test(NAME SOURCE LIBS... [LABELS l1;l2]) registers one test file. The files are not one program
 # each: every file with the same labels joins one program, tests/vtr_tests_<labels> (for example
@@ -128,6 +168,7 @@ function(vtr_finish_tests)
     add_executable(${program} ${sources})
     target_link_libraries(${program} PRIVATE ${libs} GTest::gtest_main)
     target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_options(${program} PRIVATE ${vtr_test_program_options})
     # Several test files run the vtr binary.
     add_dependencies(${program} vtr)
     if(VTR_TEST_UNITY)
@@ -460,7 +501,9 @@ vtr_test(depth_hole_filling_test perception/depth_hole_filling_test.cc LIBS vtr_
 vtr_test(refuelling_adaptor_interface_test interfaces/refuelling_adaptor_test.cc LIBS vtr_interfaces)
 vtr_test(adaptor_detector_test perception/adaptor_detector_test.cc LIBS vtr_perception opencv_imgproc)
 vtr_test(adaptor_depth_test perception/adaptor_depth_test.cc LIBS vtr_perception opencv_imgproc)
+vtr_test(adaptor_face_plane_test perception/adaptor_face_plane_test.cc LIBS vtr_perception opencv_imgproc)
 vtr_test(adaptor_pnp_test perception/adaptor_pnp_test.cc LIBS vtr_perception)
+vtr_test(single_thread_openmp_test perception/single_thread_openmp_test.cc LIBS vtr_perception)
 # issue 20 item 6: COCO and YOLO dataset writers, image augmentation (domain randomisation)
 vtr_test(coco_dataset_writer_test engine/dataset/coco_dataset_writer_test.cc
          LIBS vtr_dataset vtr_test_support ${STB_LIBRARY})

@@ -13,7 +13,7 @@ scenario: ../ground_refuel_adaptor.yaml
 set:
   duration_s: 1
   entities.arm.pose.xyz_m: [3, -3, 0]
-  entities.truck_deck.pose.xyz_m: [3, -3, 0.25]
+  entities.truck_deck.pose.xyz_m: [3, -3, 0.55]
   pipelines.refuel.arm: ""
   pipelines.refuel.servo: false
   sensors.d435.record: false

@@ -96,10 +96,17 @@ struct LoopResult {
   double standoff_error_at_switch_m = -1;             // tip to the stand-off point on kInsert
   double max_off_axis_in_insert_m = 0;                // tip off the adaptor axis in kInsert
   std::vector<VisualServoPhase> phases;               // distinct phases in order
+  bool held = false;                                  // some update held (no fresh estimate)
+  double axis_angle_rad = 0;                          // z_N against -z_A at the end
 };
 
-LoopResult close_loop(const Ur10Joints& q0, const Eigen::Isometry3d& X_BA, double t_end_s) {
-  const VisualServoParams p;
+// roll_jitter_rad: the estimate's roll about the adaptor axis is off by +-this, alternating each
+// update (a noisy lug assignment); fresh_until_s: estimates stop coming after this time (the
+// last one is then reused with its old stamp); jump_after_s: from this time on the estimate is
+// 20 mm off along x_A (a bad late measurement).
+LoopResult close_loop(const Ur10Joints& q0, const Eigen::Isometry3d& X_BA, double t_end_s,
+                      const VisualServoParams& p = {}, double roll_jitter_rad = 0.0,
+                      double fresh_until_s = 1e9, double jump_after_s = 1e9) {
   VisualServo servo(p, X_FC(), X_FN());
   Ur10Joints q = q0;
   const double dt = 0.01;
@@ -109,11 +116,16 @@ LoopResult close_loop(const Ur10Joints& q0, const Eigen::Isometry3d& X_BA, doubl
     VisualServoInput in;
     in.t_s = k * dt;
     in.has_estimate = true;
-    in.estimate_stamp_s = in.t_s - 0.05;  // 50 ms old, fresh
-    in.X_CA = seen_X_CA(q, X_BA);
+    in.estimate_stamp_s = std::min(in.t_s, fresh_until_s) - 0.05;  // 50 ms old, fresh
+    Eigen::Isometry3d X_BA_seen = X_BA;
+    X_BA_seen.linear() = X_BA.linear() * Eigen::AngleAxisd((k % 2 == 0 ? 1 : -1) * roll_jitter_rad,
+                                                           Eigen::Vector3d::UnitZ())
+                                             .toRotationMatrix();
+    if (in.t_s > jump_after_s) X_BA_seen.translation() += 0.02 * X_BA.linear().col(0);
+    in.X_CA = seen_X_CA(q, X_BA_seen);
     in.q_rad = q;
     const VisualServoOutput out = servo.update(in);
-    EXPECT_FALSE(out.holding);
+    r.held = r.held || out.holding;
     const Eigen::Isometry3d before = ur10_forward_kinematics(q) * X_FN();
     if (r.phases.empty() || r.phases.back() != out.phase) {
       if (out.phase == VisualServoPhase::kInsert)
@@ -144,6 +156,8 @@ LoopResult close_loop(const Ur10Joints& q0, const Eigen::Isometry3d& X_BA, doubl
   const Eigen::Isometry3d tip = ur10_forward_kinematics(q) * X_FN();
   r.position_error_m = (face.translation() - tip.translation()).norm();
   r.angle_error_rad = rotation_vector_rad(face.linear() * tip.linear().transpose()).norm();
+  r.axis_angle_rad =
+      std::acos(std::clamp(-tip.linear().col(2).dot(X_BA.linear().col(2)), -1.0, 1.0));
   return r;
 }
 
@@ -155,6 +169,7 @@ TEST(VisualServo, ClosedLoopBringsTheNozzleToTheFaceFromSeveralStarts) {
         joints_deg(-15, -80, 70, -100, -80, -20), joints_deg(35, -70, 60, -110, -100, 40)}) {
     const LoopResult r = close_loop(q0, X_BA, 20.0);
     SCOPED_TRACE(testing::Message() << "start " << (q0 / kDeg).transpose());
+    EXPECT_FALSE(r.held);
     // At the face: within 1 mm and 0.5 deg (the loop settles far below both).
     EXPECT_LT(r.position_error_m, 1e-3);
     EXPECT_LT(r.angle_error_rad, 0.5 * kDeg);
@@ -178,6 +193,53 @@ TEST(VisualServo, ClosedLoopBringsTheNozzleToTheFaceFromSeveralStarts) {
     // The caps were active (the start is far away): the loop ran at its speed limits.
     EXPECT_GT(r.max_v_mps, 0.5 * p.max_linear_mps);
   }
+}
+
+TEST(VisualServo, WithoutRollAlignmentAJitteryRollEstimateStillMates) {
+  // The estimate's roll flips by +-3 deg every update: servoing the roll (the default) chases
+  // it and never settles within the 0.23 deg attitude tolerance; with align_roll false the
+  // axis and the position converge and the nozzle mates, its roll left where the start had it.
+  const Eigen::Isometry3d X_BA = adaptor_X_BA();
+  const Ur10Joints q0 = joints_deg(20, -100, 100, -80, -90, 10);
+  const LoopResult chasing = close_loop(q0, X_BA, 20.0, {}, 3.0 * kDeg);
+  EXPECT_EQ(chasing.phases.size(), 1u);  // approach only
+  VisualServoParams free_roll;
+  free_roll.align_roll = false;
+  const LoopResult r = close_loop(q0, X_BA, 20.0, free_roll, 3.0 * kDeg);
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_EQ(r.phases[2], VisualServoPhase::kMated);
+  EXPECT_LT(r.position_error_m, 1e-3);
+  EXPECT_LT(r.axis_angle_rad, 0.5 * kDeg);
+}
+
+TEST(VisualServo, BlindInsertFinishesOnTheLastEstimate) {
+  // Estimates stop 0.3 s after the stand-off is reached (the nozzle hides the adaptor): the
+  // default holds in kInsert; blind_insert goes on to the face with the pose of the switch.
+  const Eigen::Isometry3d X_BA = adaptor_X_BA();
+  const Ur10Joints q0 = joints_deg(0, -90, 90, -90, -90, 0);
+  const LoopResult seeing = close_loop(q0, X_BA, 20.0);
+  ASSERT_EQ(seeing.phases.size(), 3u);
+  // When the stand-off was reached: rerun up to the switch to find it.
+  double t_switch = -1.0;
+  for (double t = 0.5; t < 20.0 && t_switch < 0; t += 0.5)
+    if (close_loop(q0, X_BA, t).phases.size() >= 2) t_switch = t;
+  ASSERT_GT(t_switch, 0.0);
+  const LoopResult holding = close_loop(q0, X_BA, 20.0, {}, 0.0, t_switch + 0.3);
+  EXPECT_TRUE(holding.held);
+  ASSERT_EQ(holding.phases.size(), 2u);  // stuck in kInsert
+  EXPECT_GT(holding.position_error_m, 0.01);
+  VisualServoParams blind;
+  blind.blind_insert = true;
+  const LoopResult r = close_loop(q0, X_BA, 20.0, blind, 0.0, t_switch + 0.3);
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_EQ(r.phases[2], VisualServoPhase::kMated);
+  EXPECT_LT(r.position_error_m, 1e-3);
+  // Blind means blind: an estimate 20 mm off from 0.3 s after the switch moves a seeing
+  // insertion there, not a blind one.
+  const LoopResult jumped_seeing = close_loop(q0, X_BA, 20.0, {}, 0.0, 1e9, t_switch + 0.3);
+  EXPECT_NEAR(jumped_seeing.position_error_m, 0.02, 0.002);
+  const LoopResult jumped_blind = close_loop(q0, X_BA, 20.0, blind, 0.0, 1e9, t_switch + 0.3);
+  EXPECT_LT(jumped_blind.position_error_m, 1e-3);
 }
 
 TEST(VisualServo, JointSpeedCapsLimitEveryJoint) {

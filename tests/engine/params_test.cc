@@ -554,5 +554,78 @@ TEST(ParamsOfEveryType, EveryResolvedKeyOfTheShippedScenariosIsDescribed) {
   }
 }
 
+// A mount names ENTITY/PART: a PART the model does not build (here a typo of the arm's camera)
+// is refused at load time, at the key, with the near name and the parts the model has.
+TEST(ParamsEntity, AMountOnAPartTheModelDoesNotHaveFailsAtLoadWithTheNearName) {
+  const auto arm_with_lidar_on = [](const std::string& mount) {
+    return "name: t\n"
+           "duration_s: 0.01\n"
+           "entities:\n"
+           "  - name: arm\n"
+           "    model: robot_arm\n"
+           "sensors:\n"
+           "  - name: lidar\n"
+           "    type: flash_lidar\n"
+           "    mount: {entity: " +
+           mount + "}\n";
+  };
+  const std::string error = test::load_error(arm_with_lidar_on("arm/camra"));
+  EXPECT_NE(error.find("test.yaml:9:21: sensors.lidar.mount.entity: entity 'arm' (robot_arm) has "
+                       "no part 'camra' (did you mean 'arm/camera'?); its parts: base, shoulder, "
+                       "upper_arm, forearm, wrist_1, wrist_2, wrist_3, camera, nozzle"),
+            std::string::npos)
+      << error;
+  // No near name: no suggestion, still the parts.
+  const std::string far = test::load_error(arm_with_lidar_on("arm/nosuch"));
+  EXPECT_NE(far.find("entity 'arm' (robot_arm) has no part 'nosuch'; its parts: base,"),
+            std::string::npos)
+      << far;
+  // Every declared part loads.
+  for (const char* part : {"base", "wrist_3", "camera", "nozzle"}) {
+    EXPECT_EQ(test::load_error(arm_with_lidar_on(std::string("arm/") + part)), "") << part;
+  }
+}
+
+// The parts follow the resolved params: a conference room has a ceiling only with ceiling: true.
+TEST(ParamsEntity, APartThatTheParamsLeaveOutIsRefused) {
+  const auto room = [](const std::string& params) {
+    return "name: t\n"
+           "duration_s: 0.01\n"
+           "entities:\n"
+           "  - name: room\n"
+           "    model: conference_room\n"
+           "    params: " +
+           params +
+           "\n"
+           "sensors:\n"
+           "  - name: lidar\n"
+           "    type: flash_lidar\n"
+           "    mount: {entity: room/ceiling}\n";
+  };
+  EXPECT_NE(test::load_error(room("{}"))
+                .find("sensors.lidar.mount.entity: entity 'room' (conference_room) has no part "
+                      "'ceiling'; its parts: floor, wall_front, wall_back, wall_left, wall_right"),
+            std::string::npos)
+      << test::load_error(room("{}"));
+  EXPECT_EQ(test::load_error(room("{ceiling: true}")), "");
+}
+
+// Model params that name a part are checked the same way (a boom's mount).
+TEST(ParamsEntity, ABoomMountOnAMissingPartFailsAtItsKey) {
+  const std::string error = test::load_error(
+      "name: t\n"
+      "duration_s: 0.01\n"
+      "entities:\n"
+      "  - name: tanker\n"
+      "    model: multicopter\n"
+      "  - name: boom\n"
+      "    model: refuelling_boom\n"
+      "    params: {mount: {entity: tanker/bdy}}\n");
+  EXPECT_NE(error.find("entities.boom.params.mount.entity: entity 'tanker' (multicopter) has no "
+                       "part 'bdy' (did you mean 'tanker/body'?); its parts: body, rotors"),
+            std::string::npos)
+      << error;
+}
+
 }  // namespace params_test
 }  // namespace vtr

@@ -111,22 +111,30 @@ record: {truth_rate_hz: 1}
   }
 }
 
+// Loading refuses a mount on a part the model does not build (tests/engine/params_test.cc); a
+// scenario changed in code after loading (here the room loses its ceiling under the sensor) is
+// still caught when the run starts, and fails it cleanly.
 TEST(Recorder, SensorOnAMissingModelPartFailsTheRunCleanly) {
-  const Scenario s = test::load_text(R"(
+  Scenario s = test::load_text(R"(
 name: nopart
 duration_s: 0.1
 entities:
   - name: room
     model: conference_room
+    params: {ceiling: true}
 sensors:
   - name: lidar
     type: flash_lidar
-    mount: {entity: room/turret}
+    mount: {entity: room/ceiling}
 )");
+  const Scenario no_ceiling =
+      test::load_text("name: no_ceiling\nentities:\n  - name: room\n    model: conference_room\n");
+  s.entities[0].params = no_ceiling.entities[0].params;
+  s.entities[0].parts = no_ceiling.entities[0].parts;
   std::string dir;
   const RunSummary summary = test::run_in_temp_dir(s, "nopart", &dir);
   EXPECT_EQ(summary.outcome, "error");
-  EXPECT_NE(summary.message.find("mount entity 'room/turret' is not a body"), std::string::npos)
+  EXPECT_NE(summary.message.find("mount entity 'room/ceiling' is not a body"), std::string::npos)
       << summary.message;
   EXPECT_TRUE(fs::exists(dir + "/summary.json"));
   EXPECT_TRUE(fs::exists(dir + "/truth.csv"));

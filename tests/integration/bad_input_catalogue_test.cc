@@ -350,6 +350,12 @@ std::vector<BadInput> values_rows() {
        "validate s.yaml",
        2,
        "entity 'floor' is a single shape and has no parts"},
+      {"a mount on a part the model does not have",
+       {{"s.yaml", replace(kRobot, "robot/head", "robot/haed")}},
+       "run s.yaml --out out",
+       2,
+       "s.yaml:11:21: sensors.lidar.mount.entity: entity 'robot' (ground_robot) has no part "
+       "'haed' (did you mean 'robot/head'?); its parts: base, turret, head"},
       {"a field of view past 170 degrees",
        {{"s.yaml", kRobot + "    fov_deg: 200\n"}},
        "validate s.yaml",

@@ -12,6 +12,10 @@
 
 #include "engine/input_error.h"
 #include "engine/params.h"
+#include "engine/scenario_loader.h"
+#include "engine/shipped_scenarios.h"
+#include "engine/spawn.h"
+#include "engine/world.h"
 #include "tests/test_support.h"
 
 namespace vtr {
@@ -73,6 +77,7 @@ TEST(BuiltinModels, EveryTypeIsComplete) {
     EXPECT_TRUE(static_cast<bool>(type->resolve_params)) << name;
     EXPECT_TRUE(static_cast<bool>(type->describe)) << name;
     EXPECT_TRUE(static_cast<bool>(type->build)) << name;
+    EXPECT_TRUE(static_cast<bool>(type->parts)) << name;  // mounts on parts are checked at load
   }
 }
 
@@ -154,6 +159,59 @@ TEST(BuiltinModels, ResolvingRejectsAnUnknownKeyAtItsPath) {
           << name << ": " << error.what();
     }
   }
+}
+
+// Brute force against the built world: each model entity's declared parts (EntitySpec::parts,
+// from ModelType::parts) are exactly the PART names of the bodies ENTITY/PART that its build
+// added, no more, none twice. Ports named ENTITY/x are not bodies and are not parts.
+void expect_parts_are_the_built_bodies(const Scenario& scenario, const World& world,
+                                       std::set<std::string>* models_seen) {
+  for (const EntitySpec& entity : scenario.entities) {
+    if (entity.model.empty()) {
+      EXPECT_TRUE(entity.parts.empty()) << entity.name;
+      continue;
+    }
+    models_seen->insert(entity.model);
+    const std::string prefix = entity.name + "/";
+    std::multiset<std::string> built;
+    for (std::size_t i = 0; i < world.body_count(); ++i) {
+      const std::string& name = world.body_name(i);
+      if (name.compare(0, prefix.size(), prefix) == 0) built.insert(name.substr(prefix.size()));
+    }
+    const std::multiset<std::string> declared(entity.parts.begin(), entity.parts.end());
+    EXPECT_FALSE(built.empty()) << entity.name;
+    EXPECT_EQ(declared, built) << "entity " << entity.name << " (" << entity.model << ")";
+  }
+}
+
+TEST(BuiltinModels, DeclaredPartsAreExactlyTheBodiesBuiltForEveryShippedScenario) {
+  std::set<std::string> models_seen;
+  for (const ShippedScenario& shipped : shipped_scenarios()) {
+    SCOPED_TRACE(shipped.name);
+    const Scenario scenario = load_shipped_scenario(shipped, {}, test::extensions());
+    World world(scenario.physics);
+    spawn_entities(scenario, test::extensions(), world);  // as the runner builds its world
+    expect_parts_are_the_built_bodies(scenario, world, &models_seen);
+  }
+  // Params that change the parts, the other way round from the shipped scenarios, and the
+  // models no shipped scenario uses.
+  const std::vector<std::string> more = {
+      "name: t\nentities:\n  - name: board\n    model: checkerboard\n",
+      "name: t\nentities:\n  - name: room\n    model: conference_room\n"
+      "    params: {ceiling: true}\n",
+      "name: t\nentities:\n  - name: room\n    model: conference_room\n",
+      "name: t\nentities:\n  - name: tanker\n    model: tanker\n  - name: hose\n"
+      "    model: hose_drogue\n    params: {tanker: tanker, links: 3, reel_take_up: true}\n",
+      "name: t\nentities:\n  - name: tanker\n    model: tanker\n  - name: hose\n"
+      "    model: hose_drogue\n    params: {tanker: tanker, links: 12}\n",
+      "name: t\nentities:\n  - name: copter\n    model: multicopter\n"};
+  for (const std::string& yaml : more) {
+    SCOPED_TRACE(yaml);
+    const test::SpawnedScenario spawned = test::spawn_text(yaml);
+    expect_parts_are_the_built_bodies(spawned.scenario, *spawned.world, &models_seen);
+  }
+  EXPECT_EQ(std::vector<std::string>(models_seen.begin(), models_seen.end()),
+            registered().models.names());
 }
 
 }  // namespace builtin_models_test

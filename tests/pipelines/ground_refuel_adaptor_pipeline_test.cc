@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include <cmath>
 
 #include "engine/input_error.h"
@@ -74,7 +77,7 @@ ScenarioOverrides fixed_view(double distance_m, double polar_deg, double seconds
   ScenarioOverrides o;
   o.set = {"duration_s=" + std::to_string(seconds),
            "entities.arm.pose.xyz_m=[3, -3, 0]",
-           "entities.truck_deck.pose.xyz_m=[3, -3, 0.25]",
+           "entities.truck_deck.pose.xyz_m=[3, -3, 0.55]",
            "pipelines.refuel.arm=\"\"",
            "pipelines.refuel.servo=false",
            "sensors.d435.record=false",
@@ -127,6 +130,61 @@ TEST(GroundRefuelAdaptor, ClassicalDetectorFaceOnFromTwentyCentimetresToTwoMetre
     EXPECT_LT(m["pnp_angle_error_deg_mean"].get<double>(), 1.0) << z << " m: " << m.dump(1);
     EXPECT_LT(m["pnp_position_error_m_mean"].get<double>(), 0.006 * z) << z << " m: " << m.dump(1);
   }
+}
+
+// Oblique views at 0.4 m (the scenario's detector thresholds, lowered for them): PnP alone
+// returns nearly the face-on pose (the image points come from the fronto-parallel face model, so
+// its error is about the tilt), while the plane fitted to the face ring's aligned depth gives the
+// normal within 0.3 deg (depth noise at 0.4 m: sigma_z = 0.16 x 0.08 / (337.2 x 0.05) = 0.8 mm
+// over ~2000 ring pixels), and the pose used by the servo (PnP's roll, the depth normal) within
+// 1.5 deg (its roll from the lug phase).
+TEST(GroundRefuelAdaptor, ObliqueViewsTakeTheTiltFromTheDepthPlane) {
+  for (const double tilt_deg : {20.0, 30.0}) {
+    const RunSummary r = run(fixed_view(0.4, tilt_deg, 0.2), "oblique");
+    ASSERT_EQ(r.outcome, "ok") << r.message;
+    const nlohmann::json& m = r.metrics;
+    ASSERT_EQ(m["pnp_rate"].get<double>(), 1.0) << tilt_deg << " deg: " << m.dump(1);
+    EXPECT_GT(m["pnp_angle_error_deg_mean"].get<double>(), 0.8 * tilt_deg) << m.dump(1);
+    EXPECT_LT(m["normal_angle_error_deg_mean"].get<double>(), 0.3) << tilt_deg << " deg";
+    EXPECT_LT(m["pose_angle_error_deg_mean"].get<double>(), 1.5) << tilt_deg << " deg";
+  }
+}
+
+// The servo from 0.4 m below the face (0.1 m before the 0.3 m stand-off; insertion at 0.1 m/s):
+// approach on the fused pose, the blind insertion, mated. The nozzle ends within 6 mm of the face
+// centre (the estimate's ADE and LE at the stand-off, a few mm, plus the 2 mm switch tolerance)
+// and its axis within 1 deg of the adaptor's (the depth normal's error at the stand-off).
+TEST(GroundRefuelAdaptor, ServoMatesFromFortyCentimetres) {
+  ScenarioOverrides o;
+  o.set = {"duration_s=8", "sensors.d435.record=false",
+           "entities.arm.params.initial_joints_deg=[80.3309, -49.69, 87.6517, -133.8771, 91.006, "
+           "0]",
+           "pipelines.refuel.servo_params.insert_max_linear_mps=0.1"};
+  std::string dir;
+  const RunSummary r = run(o, "mate", &dir);
+  ASSERT_EQ(r.outcome, "ok") << r.message;
+  // estimates.csv: every row, with a detection or without (the insertion's oblique frames), has
+  // the header's columns.
+  std::istringstream csv(test::read_file(dir + "/estimates.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  int rows = 0, undetected = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows << ": " << line;
+    // The sixth column, `detected`.
+    std::size_t at = 0;
+    for (int k = 0; k < 5; ++k) at = line.find(',', at) + 1;
+    if (line.compare(at, 2, "0,") == 0) ++undetected;
+  }
+  EXPECT_GT(rows, 30);
+  EXPECT_GT(undetected, 0);  // the path without a detection was taken
+  const nlohmann::json& m = r.metrics;
+  RecordProperty("metrics", m.dump());
+  ASSERT_TRUE(m["mated"].get<bool>()) << m.dump(1);
+  EXPECT_LT(m["final_nozzle_offset_m"].get<double>(), 0.006) << m.dump(1);
+  EXPECT_LT(m["final_nozzle_axis_angle_deg"].get<double>(), 1.0) << m.dump(1);
 }
 
 // The servo scenario as shipped for its first 0.4 s (7 colour frames; also the sanitizers' run of

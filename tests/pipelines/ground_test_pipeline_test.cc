@@ -6,8 +6,10 @@
 namespace vtr {
 namespace ground_test_pipeline_test {
 
+// mount_part: the robot's part the LiDAR rides on (one that robot_model has).
 std::string scenario(const std::string& pipeline_extra,
-                     const std::string& robot_model = "ground_robot") {
+                     const std::string& robot_model = "ground_robot",
+                     const std::string& mount_part = "head") {
   return R"(name: gt
 materials:
   tape: {retroreflective: true}
@@ -21,7 +23,8 @@ entities:
 sensors:
   - name: lidar
     type: flash_lidar
-    mount: {entity: robot/head}
+    mount: {entity: robot/)" +
+         mount_part + R"(}
 pipelines:
   - name: gt
     type: drogue_ground_test
@@ -55,7 +58,7 @@ TEST(DrogueGroundTestValidation, UnknownMethodNamesTheKeyAndSuggests) {
 }
 
 TEST(DrogueGroundTestValidation, RobotMustBeAGroundRobot) {
-  expect_error(scenario("", "conference_room"), "test.yaml:18:12:",
+  expect_error(scenario("", "conference_room", "floor"), "test.yaml:18:12:",
                "pipelines.gt.robot: entity 'robot' must be a model: ground_robot");
 }
 
