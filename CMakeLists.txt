@@ -62,6 +62,7 @@ add_subdirectory(interfaces)   # flight-side plain types and codecs
 add_subdirectory(sensors)
 add_subdirectory(perception)   # flight code
 add_subdirectory(controllers)  # flight code
+add_subdirectory(onboard)      # flight code: the per-frame flight loops and vtr-onboard's host side
 add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(pipelines)    # frames -> flight code -> commands, judged
@@ -81,6 +82,9 @@ if(VTR_BUILD_FUZZ)
 endif()
 
 # The flight-code dependency rule of DESIGN.md: fail the configure step if it is ever broken.
-vtr_check_flight_code_dependencies(vtr_interfaces vtr_perception vtr_controllers)
+vtr_check_flight_code_dependencies(vtr_interfaces vtr_perception vtr_controllers vtr_onboard)
+if(TARGET vtr-onboard)
+  vtr_check_flight_code_dependencies(vtr-onboard)
+endif()
 # The tools sit above the simulation core: the core, models and sensors link none of them.
 vtr_check_core_links_no_tools(vtr_engine vtr_render vtr_models vtr_sensors)

@@ -12,3 +12,8 @@ target_link_libraries(vtr_app_commands PUBLIC opencv_core opencv_calib3d)
 
 add_executable(vtr vtr_main.cc)
 target_link_libraries(vtr PRIVATE vtr_app_commands)
+
+# vtr-onboard: flight code only (checked by vtr_check_flight_code_dependencies in the root
+# CMakeLists.txt): the onboard host, perception, controllers, interfaces and CLI11.
+add_executable(vtr-onboard onboard/vtr_onboard_main.cc)
+target_link_libraries(vtr-onboard PRIVATE vtr_onboard CLI11::CLI11)

@@ -29,6 +29,8 @@ else()
 endif()
 
 vtr_bench(recorder_bench vtr_pipelines)
+# The SIL bridge (issue 21): camera -> host -> vehicle-link command on loopback, fps and latency.
+vtr_bench(sil_bridge_bench vtr_onboard vtr_sensors)
 vtr_bench(whole_run_bench nlohmann_json::nlohmann_json)
 target_compile_definitions(whole_run_bench PRIVATE VTR_BINARY="$<TARGET_FILE:vtr>"
                                                    VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

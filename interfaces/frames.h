@@ -59,6 +59,8 @@ struct GroundRobotCommand {
   double base_yaw_rate_radps = 0.0;  ///< turn rate of the base, rad/s (+ counter-clockwise)
   double turret_angle_rad = 0.0;     ///< turret pan target relative to the base, rad (+ left)
   double lift_height_m = 0.0;        ///< scissor-lift extension target, metres (0 = lowest)
+  /// Field-wise equality (doubles compare by value: NaN != NaN, -0.0 == 0.0).
+  bool operator==(const GroundRobotCommand&) const = default;
 };
 
 /// The ground robot's encoders and limit switches (seed 000 Sec. 3.2), as the flight code sees
@@ -75,6 +77,8 @@ struct GroundRobotFeedback {
   bool turret_limit_right = false;  ///< pan limit switch at -limit is pressed
   bool lift_limit_low = false;      ///< lift limit switch at 0 is pressed
   bool lift_limit_high = false;     ///< lift limit switch at full travel is pressed
+  /// Field-wise equality (doubles compare by value: NaN != NaN, -0.0 == 0.0).
+  bool operator==(const GroundRobotFeedback&) const = default;
 };
 
 }  // namespace vtr

@@ -74,8 +74,15 @@ std::vector<std::string> packetize_peregrine_frame(const FlashLidarFrame& frame,
 PeregrineFrameAssembler::PeregrineFrameAssembler(PeregrineStreamConfig config) : config_(config) {}
 
 std::string PeregrineFrameAssembler::accept(const std::string& payload) {
+  return feed(payload).rejection;
+}
+
+PeregrineFeedResult PeregrineFrameAssembler::feed(const std::string& payload) {
+  PeregrineFeedResult result;
   if (payload.size() < kPeregrineHeaderBytes) {
-    return "short payload: " + std::to_string(payload.size()) + " bytes, header needs 16";
+    result.rejection =
+        "short payload: " + std::to_string(payload.size()) + " bytes, header needs 16";
+    return result;
   }
   const std::uint32_t sequence = get_u32(payload, 0);
   const std::uint16_t index = get_u16(payload, 4);
@@ -84,34 +91,78 @@ std::string PeregrineFrameAssembler::accept(const std::string& payload) {
   const std::uint16_t pixels = get_u16(payload, 12);
   const std::size_t total =
       static_cast<std::size_t>(config_.width) * static_cast<std::size_t>(config_.height);
-  if (count != config_.packets_per_frame)
-    return "packet count " + std::to_string(count) + " != configured " +
-           std::to_string(config_.packets_per_frame);
-  if (index >= count) return "packet index " + std::to_string(index) + " out of range";
+  if (count != config_.packets_per_frame) {
+    result.rejection = "packet count " + std::to_string(count) + " != configured " +
+                       std::to_string(config_.packets_per_frame);
+    return result;
+  }
+  if (index >= count) {
+    result.rejection = "packet index " + std::to_string(index) + " out of range";
+    return result;
+  }
   if (payload.size() != kPeregrineHeaderBytes + 4u * pixels) {
-    return "payload of " + std::to_string(payload.size()) + " bytes does not hold " +
-           std::to_string(pixels) + " pixels";
+    result.rejection = "payload of " + std::to_string(payload.size()) + " bytes does not hold " +
+                       std::to_string(pixels) + " pixels";
+    return result;
   }
   if (first != static_cast<std::uint32_t>(index) *
                    static_cast<std::uint32_t>(config_.pixels_per_packet()) ||
       first + pixels > total) {
-    return "pixel span [" + std::to_string(first) + ", +" + std::to_string(pixels) +
-           ") does not fit packet " + std::to_string(index);
+    result.rejection = "pixel span [" + std::to_string(first) + ", +" + std::to_string(pixels) +
+                       ") does not fit packet " + std::to_string(index);
+    return result;
   }
-  if (!sequence_ || *sequence_ != sequence) {
+  // Serial-number order: the wrapped difference, as a signed 32-bit value.
+  const auto ahead = sequence_ ? static_cast<std::int32_t>(sequence - *sequence_) : 1;
+  if (ahead < 0 || (ahead == 0 && abandoned_)) {
+    result.stale = true;
+    result.rejection = "stale packet " + std::to_string(index) + " of frame " +
+                       std::to_string(sequence) + " (current frame " + std::to_string(*sequence_) +
+                       (abandoned_ ? ", abandoned)" : ")");
+    return result;
+  }
+  if (ahead > 0) {
+    if (incomplete()) result.dropped_sequence = *sequence_;
     sequence_ = sequence;
+    abandoned_ = false;
+    result.started_frame = true;
     pixels_.assign(total, 0u);
     received_.assign(static_cast<std::size_t>(config_.packets_per_frame), false);
   }
-  if (received_[index]) return "duplicate packet " + std::to_string(index);
+  if (received_[index]) {
+    result.duplicate = true;
+    result.rejection =
+        "duplicate packet " + std::to_string(index) + " of frame " + std::to_string(sequence);
+    return result;
+  }
   for (std::size_t i = 0; i < pixels; ++i)
     pixels_[first + i] = get_u32(payload, kPeregrineHeaderBytes + 4 * i);
   received_[index] = true;
-  return "";
+  return result;
+}
+
+bool PeregrineFrameAssembler::incomplete() const {
+  return sequence_ && !abandoned_ && !complete();
+}
+
+std::optional<std::uint32_t> PeregrineFrameAssembler::abandon() {
+  if (!incomplete()) return std::nullopt;
+  abandoned_ = true;
+  std::fill(pixels_.begin(), pixels_.end(), 0u);
+  std::fill(received_.begin(), received_.end(), false);
+  return sequence_;
+}
+
+void PeregrineFrameAssembler::reset() {
+  sequence_.reset();
+  abandoned_ = false;
+  pixels_.clear();
+  received_.clear();
 }
 
 bool PeregrineFrameAssembler::complete() const {
-  return sequence_ && std::all_of(received_.begin(), received_.end(), [](bool r) { return r; });
+  return sequence_ && !abandoned_ &&
+         std::all_of(received_.begin(), received_.end(), [](bool r) { return r; });
 }
 
 FlashLidarFrame PeregrineFrameAssembler::frame() const {

@@ -49,23 +49,51 @@ inline constexpr std::size_t kPeregrineHeaderBytes = 16;
 std::vector<std::string> packetize_peregrine_frame(const FlashLidarFrame& frame,
                                                    const PeregrineStreamConfig& config);
 
+/// What PeregrineFrameAssembler::feed made of one payload.
+struct PeregrineFeedResult {
+  std::string rejection;   ///< "" if the payload was accepted, otherwise why it was rejected
+  bool duplicate = false;  ///< rejected: that packet of the current frame had already arrived
+  bool stale = false;      ///< rejected: the packet belongs to a frame older than the current one
+  bool started_frame = false;  ///< accepted as the first packet of a new frame sequence
+  /// Set when this payload started a newer frame while the previous one was still incomplete:
+  /// the sequence of the frame that was dropped.
+  std::optional<std::uint32_t> dropped_sequence;
+};
+
 /// Reassembles frames from payloads. Malformed payloads are rejected with a reason, never a crash.
+/// Sequences compare as 32-bit serial numbers (RFC 1982): a packet whose sequence is behind the
+/// current frame's is stale and ignored; one ahead of it starts a new frame, dropping an
+/// unfinished current one.
 class PeregrineFrameAssembler {
  public:
   explicit PeregrineFrameAssembler(PeregrineStreamConfig config);
 
-  /// Feeds one payload. Returns "" if accepted, otherwise why it was rejected. A payload of a new
-  /// frame sequence drops an unfinished older frame.
+  /// Feeds one payload. Returns "" if accepted, otherwise why it was rejected. A payload of a
+  /// newer frame sequence drops an unfinished older frame; one of an older sequence is stale.
   std::string accept(const std::string& payload);
+  /// Feeds one payload and says what happened to it (see PeregrineFeedResult).
+  PeregrineFeedResult feed(const std::string& payload);
   /// True when every packet of the current frame has arrived.
   bool complete() const;
   /// The finished frame (range in metres, NaN for no return; intensity; valid/saturated flags).
   /// Precondition: complete().
   FlashLidarFrame frame() const;
+  /// The sequence of the newest frame a packet was accepted for (nullopt before any, or after
+  /// reset()).
+  std::optional<std::uint32_t> sequence() const { return sequence_; }
+  /// True when the current frame has packets but not all of them (and was not abandoned).
+  bool incomplete() const;
+  /// Gives up on the current frame if it is incomplete: its sequence is returned, its pixels are
+  /// forgotten, and later packets of it are stale. nullopt (and no change) when there is no
+  /// incomplete frame.
+  std::optional<std::uint32_t> abandon();
+  /// Forgets every sequence seen (a new stream, e.g. after the camera is configured again).
+  void reset();
 
  private:
   PeregrineStreamConfig config_;
   std::optional<std::uint32_t> sequence_;
+  bool abandoned_ = false;
   std::vector<std::uint32_t> pixels_;
   std::vector<bool> received_;
 };

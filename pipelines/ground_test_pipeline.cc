@@ -12,10 +12,12 @@
 #include "interfaces/units.h"
 #include "models/drogue_target.h"
 #include "models/ground_robot.h"
+#include "onboard/ground_test_flight.h"
 #include "perception/pixel_projection.h"
 #include "pipelines/drogue_overlay.h"
 #include "pipelines/estimate_log.h"
 #include "pipelines/pipeline_config.h"
+#include "sensors/flash_lidar_sensor.h"
 
 namespace vtr {
 namespace {
@@ -80,6 +82,10 @@ void visit_params(ParamVisitor& v, DrogueGroundTestParams& p) {
   v.number("end_after_hold_s", p.end_after_hold_s, "s",
            "the run ends this long after the robot stops at Hold")
       .at_least(0);
+  v.group("flight_code",
+          "where the estimator and guidance run: in vtr, or in vtr-onboard (SIL/HIL)",
+          [&] { visit_params(v, p.flight_code); });
+  require_bridged_sensor(v, p.sensor, p.flight_code);
 }
 
 namespace {
@@ -89,7 +95,6 @@ class DrogueGroundTest final : public SimPipeline {
   DrogueGroundTest(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
         p_(spec.params.get<DrogueGroundTestParams>()),
-        guidance_(p_.guidance),
         judge_(p_.catch_criteria),
         overlay_(runtime.scenario.record.overlay) {
     lidar_ = runtime.find_sensor(p_.sensor);
@@ -98,6 +103,14 @@ class DrogueGroundTest final : public SimPipeline {
     drogue_ = world.port<DrogueTarget>(p_.drogue);
     if (frame_ == nullptr || !robot_ || !drogue_)
       throw RunFailure("pipeline '" + name_ + "': sensor, robot or drogue port missing");
+    flight_.emplace(p_.perception, p_.guidance, lidar_->period_s());
+    if (p_.flight_code.onboard()) {
+      OnboardConfig onboard;
+      onboard.program = "drogue_ground_test";
+      onboard.perception = p_.perception;
+      onboard.guidance = p_.guidance;
+      link_ = make_onboard_link(p_.flight_code, name_, lidar_, runtime.run_dir, onboard);
+    }
     overlay_ = overlay_ && lidar_->recording();
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
@@ -117,9 +130,15 @@ class DrogueGroundTest final : public SimPipeline {
     judge_.update(t, X_WS.translation(), X_WD);
     if (lidar_->frame_count() != frames_seen_) {
       frames_seen_ = lidar_->frame_count();
-      on_frame(*frame_, X_WS, X_WD);
+      if (link_) {
+        on_onboard_frame(t, *frame_, X_WS, X_WD);
+      } else {
+        on_frame(*frame_, X_WS, X_WD);
+      }
+    } else if (link_) {
+      apply_onboard_commands(t);
     }
-    if (guidance_.phase() == ApproachPhase::kDone && !done_at_s_) done_at_s_ = t;
+    if (phase() == ApproachPhase::kDone && !done_at_s_) done_at_s_ = t;
     finished_ = done_at_s_ && t >= *done_at_s_ + p_.end_after_hold_s - 1e-9;
   }
 
@@ -128,6 +147,7 @@ class DrogueGroundTest final : public SimPipeline {
   nlohmann::json finish(const World&) override {
     estimates_->commit();
     nlohmann::json m;
+    if (link_) m["bridge"] = link_->finish(true);
     m["outcome"] = judge_.outcome();
     m["miss_distance_m"] = number_or_null(judge_.miss_distance_m());
     m["time_to_capture_s"] = number_or_null(judge_.time_to_capture_s());
@@ -142,25 +162,18 @@ class DrogueGroundTest final : public SimPipeline {
     m["range_error_m_mean"] = mean_of(range_error_m_);
     m["center_error_lateral_m_mean"] = mean_of(lateral_error_m_);
     m["center_error_along_m_mean"] = mean_of(along_error_m_);
-    m["final_phase"] = approach_phase_name(guidance_.phase());
+    m["final_phase"] = approach_phase_name(phase());
     return m;
   }
 
  private:
   void on_frame(const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WS,
                 const Eigen::Isometry3d& X_WD) {
-    const bool perceiving = guidance_.perceiving();
-    DrogueCentreEstimate estimate;
-    if (perceiving) estimate = estimate_drogue_centre(frame, p_.perception);
-    DrogueObservation obs;
-    obs.stamp_s = frame.stamp_s;
-    obs.valid = estimate.valid;
-    obs.p_S_m = estimate.centre_S_m;
-    obs.range_m = estimate.mean_range_m;
-    const double dt = last_frame_s_ ? frame.stamp_s - *last_frame_s_ : lidar_period();
-    last_frame_s_ = frame.stamp_s;
-    const ApproachPhase phase = guidance_.phase();
-    robot_->command = guidance_.update(obs, robot_->feedback, std::max(dt, 1e-6));
+    const GroundTestFlightStep step = flight_->on_frame(frame, robot_->feedback);
+    robot_->command = step.command;
+    const bool perceiving = step.perceiving;
+    const DrogueCentreEstimate& estimate = step.estimate;
+    const ApproachPhase phase = step.phase;
 
     // Truth: the canopy centre in the optical frame, projected with the frame's own model.
     const Eigen::Vector3d p_S = X_WS.inverse() * X_WD.translation();
@@ -201,11 +214,45 @@ class DrogueGroundTest final : public SimPipeline {
     }
   }
 
-  double lidar_period() const { return lidar_->period_s(); }
+  // The flight code's phase: the in-process guidance's, or the one vtr-onboard last reported.
+  ApproachPhase phase() const {
+    if (!link_) return flight_->guidance().phase();
+    return static_cast<ApproachPhase>(
+        std::min<int>(link_->host_status().flight_state, static_cast<int>(ApproachPhase::kDone)));
+  }
+
+  void apply_onboard_commands(double t) {
+    for (const VehicleMessage& m : link_->commands_due(t)) {
+      if (const auto* c = std::get_if<RobotCommandMessage>(&m)) robot_->command = c->command;
+    }
+  }
+
+  // Onboard: the frame went over the bridge; its feedback goes on the vehicle link, and (lockstep,
+  // no latency) the answer is applied in this same step, as the in-process code would. The row
+  // keeps the truth and the command in effect; the estimate lives in vtr-onboard.
+  void on_onboard_frame(double t, const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WS,
+                        const Eigen::Isometry3d& X_WD) {
+    const ApproachPhase before = phase();
+    auto* lidar = static_cast<FlashLidarSensor*>(lidar_);
+    link_->frame_captured(static_cast<std::uint32_t>(frame.sequence), frame.stamp_s,
+                          lidar->last_frame_sent(), RobotFeedbackMessage{0, robot_->feedback});
+    apply_onboard_commands(t);
+    const Eigen::Vector3d p_S = X_WS.inverse() * X_WD.translation();
+    const Eigen::Vector2d uv = project_to_pixel(frame, p_S);
+    const auto num = csv_number;
+    const GroundRobotCommand& c = robot_->command;
+    std::ostream& out = estimates_->stream();
+    out << format_number(frame.stamp_s) << ',' << frame.sequence << ','
+        << approach_phase_name(before) << ",,,,,,,,,,,," << num(uv.x()) << ',' << num(uv.y()) << ','
+        << num(p_S.x()) << ',' << num(p_S.y()) << ',' << num(p_S.z()) << ',' << num(p_S.norm())
+        << ",,,," << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
+        << num(c.base_speed_mps) << ',' << num(c.base_yaw_rate_radps) << ','
+        << num(c.turret_angle_rad) << ',' << num(c.lift_height_m) << ",,\n";
+  }
 
   std::string name_;
   DrogueGroundTestParams p_;
-  GroundTestGuidance guidance_;
+  std::optional<GroundTestFlight> flight_;  // the flight code, made once the sensor is known
   CatchJudge judge_;
   bool overlay_;
   SimSensor* lidar_ = nullptr;              // the sensor (typed output below)
@@ -213,8 +260,9 @@ class DrogueGroundTest final : public SimPipeline {
   std::shared_ptr<GroundRobotPort> robot_;
   std::shared_ptr<DrogueTarget> drogue_;
   std::unique_ptr<StreamedFile> estimates_;
+  std::unique_ptr<OnboardLink> link_;  // flight_code onboard: the vehicle link
   std::uint64_t frames_seen_ = 0;
-  std::optional<double> last_frame_s_, done_at_s_;
+  std::optional<double> done_at_s_;
   bool finished_ = false;
   EstimateLog log_;
   std::vector<double> range_error_m_;
@@ -226,7 +274,7 @@ class DrogueGroundTest final : public SimPipeline {
 void register_drogue_ground_test(Extensions& extensions) {
   ComponentType type;
   type.name = "drogue_ground_test";
-  type.run_files = {"estimates.csv"};
+  type.run_files = {"estimates.csv", "onboard.json", "bridge.csv"};
   type.description =
       "seed 000 ground test: Sec. 3.4 drogue centre -> Sec. 3.5 guidance -> robot, AARD catch";
   declare_params<DrogueGroundTestParams>(type);

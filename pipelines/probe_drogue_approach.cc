@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "controllers/probe_drogue_guidance.h"
 #include "engine/atomic_file.h"
@@ -12,12 +13,14 @@
 #include "models/drogue_target.h"
 #include "models/hose_drogue.h"
 #include "models/receiver_aircraft.h"
+#include "onboard/probe_drogue_flight.h"
 #include "perception/drogue_centre.h"
 #include "perception/pixel_projection.h"
 #include "pipelines/catch_criteria.h"
 #include "pipelines/drogue_overlay.h"
 #include "pipelines/estimate_log.h"
 #include "pipelines/hose_trail_monitor.h"
+#include "pipelines/onboard_link.h"
 #include "pipelines/pipeline_config.h"
 
 namespace vtr {
@@ -33,6 +36,7 @@ struct ApproachParams {
   // plane. The guidance pushes in for 3 s at 1.2 m/s (3.6 m).
   CatchCriteriaParams catch_criteria{0.3429 - 0.1016, 0.6096, 3.048, HoldDepthFrom::kCrossingPoint};
   double end_after_contact_s = 4.0;
+  OnboardLinkParams flight_code;  ///< in process, or in vtr-onboard over the sensor's bridge
 };
 
 void visit_guidance(ParamVisitor& v, ProbeDrogueGuidanceParams& g) {
@@ -124,6 +128,10 @@ void visit_params(ParamVisitor& v, ApproachParams& p) {
   v.number("end_after_contact_s", p.end_after_contact_s, "s",
            "the run ends this long after contact")
       .at_least(0);
+  v.group("flight_code",
+          "where the estimator and guidance run: in vtr, or in vtr-onboard (SIL/HIL)",
+          [&] { visit_params(v, p.flight_code); });
+  require_bridged_sensor(v, p.sensor, p.flight_code);
 }
 
 class ProbeDrogueApproach final : public SimPipeline {
@@ -131,7 +139,7 @@ class ProbeDrogueApproach final : public SimPipeline {
   ProbeDrogueApproach(const PipelineSpec& spec, World& world, PipelineRuntime& runtime)
       : name_(spec.name),
         p_(spec.params.get<ApproachParams>()),
-        guidance_(p_.guidance),
+        flight_(p_.perception, p_.guidance),
         judge_(p_.catch_criteria),
         monitor_(world, p_.drogue, runtime.scenario, runtime.run_dir + "/hose.csv"),
         overlay_(runtime.scenario.record.overlay) {
@@ -144,6 +152,13 @@ class ProbeDrogueApproach final : public SimPipeline {
     if (frame_ == nullptr || !receiver_ || !drogue_ || !hose_ || !coupling_)
       throw RunFailure("pipeline '" + name_ + "': sensor, receiver or drogue port missing");
     overlay_ = overlay_ && lidar_->recording();
+    if (p_.flight_code.onboard()) {
+      OnboardConfig onboard;
+      onboard.program = "probe_drogue_approach";
+      onboard.perception = p_.perception;
+      onboard.probe_guidance = p_.guidance;
+      link_ = make_onboard_link(p_.flight_code, name_, lidar_, runtime.run_dir, onboard);
+    }
     estimates_ = std::make_unique<StreamedFile>(runtime.run_dir + "/estimates.csv");
     estimates_->stream()
         << "t_s,frame,phase,valid,pixels_passed,inliers,u_px,v_px,radius_px,range_m,x_W_m,y_W_m,"
@@ -167,9 +182,16 @@ class ProbeDrogueApproach final : public SimPipeline {
     if (coupling_->latched_body) coupling_loads_n_.push_back(coupling_->load_n);
     if (lidar_->frame_count() != frames_seen_) {
       frames_seen_ = lidar_->frame_count();
-      on_frame(world, *frame_, X_WR, tip_W);
+      if (link_) {
+        on_onboard_frame(world, *frame_, X_WR, tip_W);
+      } else {
+        on_frame(world, *frame_, X_WR, tip_W);
+      }
+    } else if (link_) {
+      world_time_s_ = t;
+      apply_onboard_commands();
     }
-    if (guidance_.closure_started_s()) monitor_.end_free_trail(*guidance_.closure_started_s());
+    if (closure_started_s()) monitor_.end_free_trail(*closure_started_s());
     finished_ = judge_.crossing_s() && t >= *judge_.crossing_s() + p_.end_after_contact_s - 1e-9;
   }
 
@@ -179,12 +201,13 @@ class ProbeDrogueApproach final : public SimPipeline {
     estimates_->commit();
     monitor_.commit();
     nlohmann::json m = monitor_.metrics();
+    if (link_) m["bridge"] = link_->finish(true);
     m["outcome"] = judge_.outcome();
     m["miss_distance_m"] = number_or_null(judge_.miss_distance_m());
     m["closure_rate_mps_at_contact"] = number_or_null(closure_rate_mps_);
     m["time_to_contact_s"] = number_or_null(judge_.crossing_s());
-    m["closure_started_s"] = number_or_null(guidance_.closure_started_s());
-    m["aborted_closures"] = guidance_.aborted_closures();
+    m["closure_started_s"] = number_or_null(closure_started_s());
+    m["aborted_closures"] = flight_.guidance().aborted_closures();
     m["left_tube"] = judge_.left_tube();
     m["capture_radius_m"] = p_.catch_criteria.capture_radius_m;
     m["hold_depth_m"] = p_.catch_criteria.hold_depth_m;
@@ -199,7 +222,7 @@ class ProbeDrogueApproach final : public SimPipeline {
     m["coupling_load_p95_n"] = p95_of(coupling_loads_n_);
     m["coupling_load_max_n"] = percentile_of(coupling_loads_n_, 1.0);
     log_.write_metrics(m);
-    m["final_phase"] = refuelling_phase_name(guidance_.phase());
+    m["final_phase"] = refuelling_phase_name(phase());
     return m;
   }
 
@@ -207,18 +230,16 @@ class ProbeDrogueApproach final : public SimPipeline {
   void on_frame(World& world, const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WR,
                 const Eigen::Vector3d& tip_W) {
     const Eigen::Isometry3d X_WS = lidar_->pose_in_world(world);
-    const DrogueCentreEstimate estimate = estimate_drogue_centre(frame, p_.perception);
-    DrogueFix fix;
-    fix.stamp_s = frame.stamp_s;
-    fix.valid = estimate.valid;
-    const Eigen::Vector3d p_W = X_WS * estimate.centre_S_m;
-    fix.p_N_m = p_W;
+    // Navigation: the simulation's world frame is N (a perfect INS).
     ReceiverNavigation nav;
     nav.p_probe_tip_N_m = tip_W;
     nav.v_N_mps = world.state(receiver_->body).v_WB_mps;
     nav.track_axis_N = world.state(hose_->tanker_body).pose().linear().col(0);
-    const RefuellingPhase phase = guidance_.phase();
-    const Eigen::Vector3d command = guidance_.update(fix, nav);
+    const ProbeDrogueFlightStep step = flight_.on_frame(frame, X_WS, nav);
+    const DrogueCentreEstimate& estimate = step.estimate;
+    const Eigen::Vector3d& p_W = step.p_N_m;
+    const RefuellingPhase phase = step.phase;
+    const Eigen::Vector3d& command = step.velocity_command_N_mps;
     receiver_->velocity_command_W_mps = command;
 
     const Eigen::Vector3d p_S = X_WS.inverse() * X_WR.translation();
@@ -242,7 +263,8 @@ class ProbeDrogueApproach final : public SimPipeline {
         << num(command.x()) << ',' << num(command.y()) << ',' << num(command.z());
     // The guidance's filtered drogue (Kalman filter): position and velocity.
     Eigen::Vector3d kf_p = Eigen::Vector3d::Constant(NAN), kf_v = kf_p;
-    if (guidance_.drogue_estimate_N_m()) guidance_.predict_drogue(0.0, &kf_p, &kf_v, nullptr);
+    if (flight_.guidance().drogue_estimate_N_m())
+      flight_.guidance().predict_drogue(0.0, &kf_p, &kf_v, nullptr);
     for (int k = 0; k < 3; ++k) out << ',' << num(kf_p(k));
     for (int k = 0; k < 3; ++k) out << ',' << num(kf_v(k));
     out << '\n';
@@ -252,9 +274,70 @@ class ProbeDrogueApproach final : public SimPipeline {
     }
   }
 
+  // The guidance's phase: the in-process one, or what vtr-onboard last reported.
+  RefuellingPhase phase() const {
+    if (!link_) return flight_.guidance().phase();
+    return static_cast<RefuellingPhase>(
+        std::min<int>(link_->host_status().flight_state, static_cast<int>(RefuellingPhase::kDone)));
+  }
+  // When the (last) closure began: the guidance's, or onboard the stamp of the frame whose answer
+  // first reported the closure.
+  std::optional<double> closure_started_s() const {
+    return link_ ? onboard_closure_s_ : flight_.guidance().closure_started_s();
+  }
+
+  void apply_onboard_commands() {
+    for (const VehicleMessage& m : link_->commands_due(world_time_s_)) {
+      const auto* c = std::get_if<ReceiverCommandMessage>(&m);
+      if (c == nullptr) continue;
+      receiver_->velocity_command_W_mps =
+          Eigen::Vector3d(c->velocity_N_mps[0], c->velocity_N_mps[1], c->velocity_N_mps[2]);
+      const bool closing = phase() == RefuellingPhase::kClosure;
+      if (closing && !was_closing_) onboard_closure_s_ = frame_stamps_.at(c->frame_sequence);
+      was_closing_ = closing;
+    }
+  }
+
+  // Onboard: the frame went over the bridge; the receiver's navigation (here the truth: the world
+  // is N) goes on the vehicle link and the velocity command that comes back flies the receiver.
+  void on_onboard_frame(World& world, const FlashLidarFrame& frame, const Eigen::Isometry3d& X_WR,
+                        const Eigen::Vector3d& tip_W) {
+    world_time_s_ = world.time_s();
+    const RefuellingPhase before = phase();
+    const Eigen::Isometry3d X_WS = lidar_->pose_in_world(world);
+    ReceiverFeedbackMessage nav;
+    nav.stamp_s = frame.stamp_s;
+    const Eigen::Vector3d v = world.state(receiver_->body).v_WB_mps;
+    const Eigen::Vector3d axis = world.state(hose_->tanker_body).pose().linear().col(0);
+    for (int r = 0; r < 3; ++r) {
+      nav.p_probe_tip_N_m[r] = tip_W(r);
+      nav.v_N_mps[r] = v(r);
+      nav.track_axis_N[r] = axis(r);
+      nav.p_NS_m[r] = X_WS.translation()(r);
+      for (int c = 0; c < 3; ++c) nav.R_NS[3 * r + c] = X_WS.linear()(r, c);
+    }
+    const auto sequence = static_cast<std::uint32_t>(frame.sequence);
+    frame_stamps_[sequence] = frame.stamp_s;
+    link_->frame_captured(sequence, frame.stamp_s,
+                          static_cast<FlashLidarSensor*>(lidar_)->last_frame_sent(), nav);
+    apply_onboard_commands();
+    const Eigen::Vector3d p_S = X_WS.inverse() * X_WR.translation();
+    const Eigen::Vector2d uv = project_to_pixel(frame, p_S);
+    const auto num = csv_number;
+    const Eigen::Vector3d& truth = X_WR.translation();
+    const Eigen::Vector3d& command = receiver_->velocity_command_W_mps;
+    estimates_->stream() << format_number(frame.stamp_s) << ',' << frame.sequence << ','
+                         << refuelling_phase_name(before) << ",,,,,,,,,,," << num(uv.x()) << ','
+                         << num(uv.y()) << ',' << num(truth.x()) << ',' << num(truth.y()) << ','
+                         << num(truth.z()) << ',' << num(p_S.norm()) << ",,,"
+                         << num(judge_.along_m()) << ',' << num(judge_.radial_m()) << ','
+                         << num(command.x()) << ',' << num(command.y()) << ',' << num(command.z())
+                         << ",,,,,,\n";
+  }
+
   std::string name_;
   ApproachParams p_;
-  ProbeDrogueGuidance guidance_;
+  ProbeDrogueFlight flight_;  // the flight code
   CatchJudge judge_;
   HoseTrailMonitor monitor_;
   bool overlay_;
@@ -266,6 +349,11 @@ class ProbeDrogueApproach final : public SimPipeline {
   std::shared_ptr<DrogueCouplingState> coupling_;
   std::vector<double> coupling_loads_n_;  // load through the latched coupling each step, N
   std::unique_ptr<StreamedFile> estimates_;
+  std::unique_ptr<OnboardLink> link_;             // flight_code onboard: the vehicle link
+  std::map<std::uint32_t, double> frame_stamps_;  // onboard: each sent frame's stamp, seconds
+  std::optional<double> onboard_closure_s_;
+  bool was_closing_ = false;
+  double world_time_s_ = 0.0;  // onboard: the time of the step being handled
   std::uint64_t frames_seen_ = 0;
   bool finished_ = false;
   std::optional<double> closure_rate_mps_;
@@ -277,7 +365,7 @@ class ProbeDrogueApproach final : public SimPipeline {
 void register_probe_drogue_approach(Extensions& extensions) {
   ComponentType type;
   type.name = "probe_drogue_approach";
-  type.run_files = {"estimates.csv", "hose.csv"};
+  type.run_files = {"estimates.csv", "hose.csv", "onboard.json", "bridge.csv"};
   type.description =
       "airborne probe and drogue: nose LiDAR -> Sec. 3.4 estimator -> guidance -> receiver";
   declare_params<ApproachParams>(type);

@@ -20,7 +20,7 @@ seconds=${1:-${FUZZ_SECONDS:-30}}
 shift || true
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(fuzz_scenario fuzz_sweep fuzz_mesh fuzz_peregrine fuzz_collect)
+  targets=(fuzz_scenario fuzz_sweep fuzz_mesh fuzz_peregrine fuzz_collect fuzz_vehicle_link)
 fi
 jobs=${FUZZ_JOBS:-2}
 build_dir=${FUZZ_BUILD_DIR:-build/fuzz}
@@ -41,6 +41,7 @@ dict_of() {
     fuzz_scenario | fuzz_sweep) echo tests/fuzz/yaml.dict ;;
     fuzz_mesh) echo tests/fuzz/mesh.dict ;;
     fuzz_collect) echo tests/fuzz/collect.dict ;;
+    fuzz_vehicle_link) echo tests/fuzz/vehicle_link.dict ;;
     *) echo "" ;;
   esac
 }

@@ -10,6 +10,8 @@ vtr_library(vtr_sensors
   camera_sensor.cc
   flash_lidar_model.cc
   flash_lidar_params.cc
+  peregrine_bridge_params.cc
+  peregrine_camera.cc
   flash_lidar_sensor.cc
   frame_rate.cc
   lidar_frame_io.cc

@@ -183,6 +183,12 @@ void visit_params(ParamVisitor& v, FlashLidarParams& p) {
   v.flag("record_udp", p.record_udp,
          "with record: also write each frame as the Peregrine's 11 UDP payloads, "
          "<frame>_udp.b64, one Base64 payload per line (as seed 002 Sec. 3.8's logger kept them)");
+  v.choice("wire_format", p.wire_format, {"float", "peregrine"},
+           "float: frames as measured; peregrine: rounded to the Peregrine wire format (range in "
+           "2^-6 ft, 12-bit intensity, no-return for dead pixels), as a host on the UDP link sees "
+           "them (implied by a bridge)");
+  v.group("bridge", "vtr as the Peregrine camera on UDP for a separate host process (SIL/HIL)",
+          [&] { visit_params(v, p.bridge); });
 }
 
 }  // namespace vtr

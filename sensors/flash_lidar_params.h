@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/params.h"
+#include "sensors/peregrine_bridge_params.h"
 
 namespace vtr {
 
@@ -77,6 +78,12 @@ struct FlashLidarParams {
   /// With record: also write each recorded frame as the Peregrine's UDP payloads (seed 002
   /// Sec. 3.2 and Table 1, interfaces/peregrine_codec.h), one Base64 line per payload.
   bool record_udp = false;
+  /// "float": frames as measured; "peregrine": rounded to the Peregrine wire format (range in
+  /// 2^-6 ft, 12-bit intensity, seed 002 Table 1), as a host receiving them over UDP sees them.
+  std::string wire_format = "float";
+  PeregrineBridgeParams bridge;  ///< vtr as the Peregrine camera on UDP (off by default)
+  /// True when published frames are the wire format's (wire_format peregrine or a bridge).
+  bool publishes_wire_format() const { return wire_format == "peregrine" || bridge.enabled(); }
 };
 
 /// Names of the presets: asc_128 (seed 000, 128x128, 30 deg), peregrine_32x128 (seed 002,

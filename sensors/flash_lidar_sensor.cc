@@ -19,6 +19,44 @@ std::string frame_stem(std::uint64_t seq) {
   return sequence_stem(seq);
 }
 
+// The frame as a host receives it over the Peregrine link: its packets reassembled (range in
+// 2^-6 ft, 12-bit intensity, dead pixels as no return); the metadata stays.
+void round_to_peregrine_wire(FlashLidarFrame& frame) {
+  PeregrineStreamConfig stream;
+  stream.width = frame.width;
+  stream.height = frame.height;
+  // In memory only: as few packets as the header's 16-bit pixel count allows.
+  stream.packets_per_frame = static_cast<int>((frame.size() + 59999) / 60000);
+  PeregrineFrameAssembler assembler(stream);
+  for (const std::string& payload : packetize_peregrine_frame(frame, stream))
+    assembler.accept(payload);
+  FlashLidarFrame wire = assembler.frame();
+  frame.range_m = std::move(wire.range_m);
+  frame.intensity_counts = std::move(wire.intensity_counts);
+  frame.flags = std::move(wire.flags);
+}
+
+std::unique_ptr<PeregrineCamera> make_camera_bridge(const std::string& sensor,
+                                                    const FlashLidarParams& params,
+                                                    std::uint64_t seed) {
+  const PeregrineBridgeParams& b = params.bridge;
+  if (!b.enabled()) return nullptr;
+  PeregrineCameraConfig config;
+  config.listen = {b.camera_address, static_cast<std::uint16_t>(b.camera_port)};
+  if (b.host_port != 0)
+    config.host = UdpEndpoint{b.host_address, static_cast<std::uint16_t>(b.host_port)};
+  config.width = params.width;
+  config.height = params.height;
+  config.faults = {b.loss_probability, b.duplicate_probability, b.reorder_probability, b.delay_s,
+                   b.delay_jitter_s};
+  try {
+    return std::make_unique<PeregrineCamera>(config,
+                                             RandomStream(seed, "sensor/" + sensor + "/bridge"));
+  } catch (const std::exception& e) {
+    throw RunFailure("sensor '" + sensor + "': bridge: " + e.what());
+  }
+}
+
 }  // namespace
 
 FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
@@ -45,6 +83,7 @@ FlashLidarSensor::FlashLidarSensor(const SensorSpec& spec, const World& world,
   defects_ = draw_lidar_defects(static_cast<std::size_t>(params_.width) * params_.height,
                                 params_.noise, defect_stream);
   init_lidar_frame(params_, geometry_, frame_, truth_);
+  camera_ = make_camera_bridge(name_, params_, runtime.scenario.seed);
   outputs_.publish(&frame_);
   outputs_.publish(&truth_);
   if (params_.record) {
@@ -69,10 +108,15 @@ void FlashLidarSensor::capture(const World& world) {
   frame_.sequence = frames_;
   truth_.sequence = frames_;
   frame_.stamp_s = world.time_s();
+  if (params_.publishes_wire_format()) round_to_peregrine_wire(frame_);
   const Eigen::Quaterniond q = w_positive(Eigen::Quaterniond(X_WS.linear()));
   frame_.p_WS_m = {X_WS.translation().x(), X_WS.translation().y(), X_WS.translation().z()};
   frame_.q_WS_wxyz = {q.w(), q.x(), q.y(), q.z()};
   if (records(frames_)) record(frame_);
+  if (camera_) {
+    camera_->poll(0);
+    last_frame_sent_ = camera_->offer_frame(frame_);
+  }
   ++frames_;
 }
 

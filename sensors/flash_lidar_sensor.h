@@ -9,6 +9,7 @@
 #include "engine/extensions.h"
 #include "engine/random_stream.h"
 #include "sensors/flash_lidar_model.h"
+#include "sensors/peregrine_camera.h"
 #include "sensors/sensor_mount.h"
 
 namespace vtr {
@@ -39,6 +40,11 @@ class FlashLidarSensor final : public SimSensor {
   const FlashLidarTruth& last_truth() const { return truth_; }
   /// Resolved parameters.
   const FlashLidarParams& params() const { return params_; }
+  /// The Peregrine camera on UDP (sensors/peregrine_camera.h) when `bridge` is configured, else
+  /// null. Each captured frame is offered to it (sent when the host asked for frames).
+  PeregrineCamera* camera_bridge() { return camera_.get(); }
+  /// True when the last captured frame was sent over the bridge.
+  bool last_frame_sent() const { return last_frame_sent_; }
 
  private:
   void record(const FlashLidarFrame& frame);
@@ -63,6 +69,8 @@ class FlashLidarSensor final : public SimSensor {
   std::uint64_t frames_ = 0;
   std::string frame_dir_;
   std::unique_ptr<StreamedFile> index_;
+  std::unique_ptr<PeregrineCamera> camera_;  // the bridge, if any
+  bool last_frame_sent_ = false;
 };
 
 /// Registers `type: flash_lidar`.

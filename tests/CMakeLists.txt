@@ -7,7 +7,8 @@ target_link_libraries(vtr_test_support PUBLIC vtr_engine vtr_models vtr_sensors 
 target_compile_definitions(vtr_test_support PUBLIC
   VTR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VTR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  VTR_BINARY="$<TARGET_FILE:vtr>")
+  VTR_BINARY="$<TARGET_FILE:vtr>"
+  VTR_ONBOARD_BINARY="$<TARGET_FILE:vtr-onboard>")
 
 # One precompiled header for every test program (tests/test_pch.h): GoogleTest, Eigen, json and
 # the standard library are parsed once instead of once per test file. The owner target carries
@@ -96,6 +97,12 @@ set(vtr_release_only_ground_test_test
     GroundTest.Fov30RingsInOnePlaneLeaveOnlyTheFaceAndSlantOffsets
     # GroundTest.Fov30CentreErrorsAreSmall: the same pipeline; Fov45 skips its early frames
     GroundTest.Fov45CapturesForSeveralSeeds)
+set(vtr_release_only_sil_bridge_test
+    # SilBridge.TenPercentPacketLossCompletesWithTheFramesCounted and the killed/free-running
+    # cases run the same two processes, bridge and link under the sanitizers
+    SilBridge.LockstepIsTheInProcessRunOfTheSameFrames
+    # ProbeDrogueFlight.* and VehicleLink.* cover the airborne messages under the sanitizers
+    SilBridge.AirborneLockstepIsTheInProcessRunOfTheSameFrames)
 set(vtr_release_only_dryden_turbulence_test
     # DrydenGust.SameSeedSameGustsOtherSeedOtherGusts and the airborne tests step the same filter
     # under the sanitizers; these are its 20480 s statistical runs (66 s under ASan)
@@ -108,7 +115,10 @@ set(vtr_release_only_ground_refuel_adaptor_pipeline_test
     # detector and sensor under the sanitizers (six fixed views: 45 s under ASan); the servo's
     # phases and the blind insertion under the sanitizers: VisualServo.* (controllers)
     GroundRefuelAdaptor.ClassicalDetectorFaceOnFromTwentyCentimetresToTwoMetres
-    GroundRefuelAdaptor.ServoMatesFromFortyCentimetres)
+    GroundRefuelAdaptor.ServoMatesFromFortyCentimetres
+    # AdaptorFacePlane.* and AdaptorNormalFilter.* run the depth plane and its filter under the
+    # sanitizers, SameSeedSameEstimates the pipeline with it (this one took 45 s under ASan)
+    GroundRefuelAdaptor.ObliqueViewsTakeTheTiltFromTheDepthPlane)
 set(vtr_release_only_cli_test
     Cli.SigintEndsTheRunAsInterruptedWithCompleteFiles)  # Cli.SighupEndsARunLikeSigterm
 set(vtr_release_only_receiver_registration_test
@@ -169,8 +179,8 @@ function(vtr_finish_tests)
     target_link_libraries(${program} PRIVATE ${libs} GTest::gtest_main)
     target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_options(${program} PRIVATE ${vtr_test_program_options})
-    # Several test files run the vtr binary.
-    add_dependencies(${program} vtr)
+    # Several test files run the vtr binary (and the SIL tests vtr-onboard).
+    add_dependencies(${program} vtr vtr-onboard)
     if(VTR_TEST_UNITY)
       set_target_properties(${program} PROPERTIES UNITY_BUILD ON
                                                   UNITY_BUILD_BATCH_SIZE ${VTR_TEST_UNITY_BATCH})
@@ -253,6 +263,16 @@ vtr_test(ground_test_pipeline_test pipelines/ground_test_pipeline_test.cc LIBS v
 vtr_test(drogue_overlay_test pipelines/drogue_overlay_test.cc LIBS vtr_pipelines)
 vtr_test(determinism_test integration/determinism_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(cli_test integration/cli_test.cc LIBS vtr_test_support LABELS integration)
+vtr_test(sil_bridge_test integration/sil_bridge_test.cc LIBS vtr_test_support LABELS integration)
+# onboard/: the flight loops and vtr-onboard's host side
+vtr_test(ground_test_flight_test onboard/ground_test_flight_test.cc LIBS vtr_onboard)
+vtr_test(probe_drogue_flight_test onboard/probe_drogue_flight_test.cc LIBS vtr_onboard)
+vtr_test(onboard_config_test onboard/onboard_config_test.cc LIBS vtr_onboard)
+vtr_test(vehicle_transport_test onboard/vehicle_transport_test.cc LIBS vtr_onboard)
+vtr_test(onboard_host_test onboard/onboard_host_test.cc LIBS vtr_onboard vtr_sensors vtr_test_support)
+vtr_test(vtr_onboard_main_test apps/vtr_onboard_main_test.cc LIBS vtr_onboard vtr_test_support)
+vtr_test(peregrine_bridge_params_test sensors/peregrine_bridge_params_test.cc LIBS vtr_test_support)
+vtr_test(onboard_link_test pipelines/onboard_link_test.cc LIBS vtr_test_support)
 vtr_test(no_source_tree_test integration/no_source_tree_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(ground_test_test integration/ground_test_test.cc LIBS vtr_test_support LABELS integration)
 vtr_test(bad_input_catalogue_test integration/bad_input_catalogue_test.cc LIBS vtr_test_support
@@ -291,6 +311,11 @@ vtr_test(flash_lidar_sensor_test sensors/flash_lidar_sensor_test.cc LIBS vtr_tes
 vtr_test(pixels_on_target_test pipelines/pixels_on_target_test.cc LIBS vtr_test_support LABELS render)
 vtr_test(lens_distortion_test interfaces/lens_distortion_test.cc LIBS vtr_interfaces)
 vtr_test(peregrine_codec_test interfaces/peregrine_codec_test.cc LIBS vtr_interfaces)
+vtr_test(udp_socket_test interfaces/udp_socket_test.cc LIBS vtr_interfaces)
+vtr_test(peregrine_host_test interfaces/peregrine_host_test.cc LIBS vtr_interfaces)
+vtr_test(peregrine_camera_test sensors/peregrine_camera_test.cc LIBS vtr_sensors)
+vtr_test(vehicle_link_test interfaces/vehicle_link_test.cc LIBS vtr_interfaces)
+vtr_test(serial_port_test interfaces/serial_port_test.cc LIBS vtr_interfaces)
 vtr_test(circle_fit_test perception/circle_fit_test.cc LIBS vtr_perception)
 vtr_test(drogue_centre_test perception/drogue_centre_test.cc LIBS vtr_perception)
 vtr_test(drogue_centre_render_test sensors/drogue_centre_render_test.cc LIBS vtr_sensors vtr_perception LABELS render)

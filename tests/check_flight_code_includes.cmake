@@ -1,9 +1,11 @@
-# Fails if flight code (interfaces/, perception/, controllers/) includes simulator headers, or
+# Fails if flight code (interfaces/, perception/, controllers/, onboard/, apps/onboard/) includes simulator headers, or
 # sensors/ includes perception/ (DESIGN.md: one way only).
 file(GLOB_RECURSE sources ${ROOT}/interfaces/*.h ${ROOT}/interfaces/*.cc
                           ${ROOT}/perception/*.h ${ROOT}/perception/*.cc
-                          ${ROOT}/controllers/*.h ${ROOT}/controllers/*.cc)
-set(forbidden "#include[ \t]*[<\"](engine/|models/|sensors/|pipelines/|apps/|bench/|btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|GL/|yaml-cpp|assimp|tiny_gltf)")
+                          ${ROOT}/controllers/*.h ${ROOT}/controllers/*.cc
+                          ${ROOT}/onboard/*.h ${ROOT}/onboard/*.cc
+                          ${ROOT}/apps/onboard/*.h ${ROOT}/apps/onboard/*.cc)
+set(forbidden "#include[ \t]*[<\"](engine/|models/|sensors/|pipelines/|apps/[a-z_]+\\.h|bench/|btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|GL/|yaml-cpp|assimp|tiny_gltf)")
 set(checked 0)
 foreach(file ${sources})
   file(STRINGS ${file} lines REGEX "^[ \t]*#include")

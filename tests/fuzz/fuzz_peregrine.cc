@@ -4,12 +4,15 @@
 // Input: one byte choosing the stream configuration (128x32 in 11 packets, as shipped, or a
 // smaller one), then payloads, each a big-endian u16 length and that many bytes. Every payload
 // goes to the assembler and to the command parser; a rejection is a reason string, never an
-// exception. When a frame completes, it is packetized again and reassembled, and must come back
-// the same. Any exception, sanitizer report or mismatch is a finding.
+// exception, and the feed result agrees with itself (stale / duplicate are rejections, a dropped
+// frame is the incomplete previous one). When a frame completes, it is packetized again and
+// reassembled, and must come back the same. Any exception, sanitizer report or mismatch is a
+// finding.
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +91,13 @@ void write_seeds(const std::string& dir) {
     shuffled.push_back(packets.front());
     shuffled.push_back(packetize_peregrine_frame(test_frame(config, 8), config).back());
     write_seed(dir, name + "_reordered", framed(shuffled, selector));
+    // Part of frame 9, then all of frame 8 (stale), then frame 10 (drops the incomplete 9).
+    std::vector<std::string> stale(1,
+                                   packetize_peregrine_frame(test_frame(config, 9), config).back());
+    for (const std::string& p : packets) stale.push_back(p);
+    for (const std::string& p : packetize_peregrine_frame(test_frame(config, 10), config))
+      stale.push_back(p);
+    write_seed(dir, name + "_stale", framed(stale, selector));
   }
   std::vector<std::string> commands;
   for (const PeregrineCommand& c : peregrine_configuration_commands())
@@ -118,7 +128,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::cerr << "fuzz: a parsed command does not encode back to its bytes\n";
         std::abort();
       }
-      (void)assembler.accept(payload);
+      const bool was_incomplete = assembler.incomplete();
+      const std::optional<std::uint32_t> was_sequence = assembler.sequence();
+      const vtr::PeregrineFeedResult fed = assembler.feed(payload);
+      const bool consistent =
+          ((!fed.stale && !fed.duplicate) || !fed.rejection.empty()) &&
+          (!fed.started_frame || (fed.rejection.empty() && assembler.sequence() != was_sequence)) &&
+          (!fed.dropped_sequence ||
+           (fed.started_frame && was_incomplete && fed.dropped_sequence == was_sequence)) &&
+          (fed.started_frame || assembler.sequence() == was_sequence);
+      if (!consistent) {
+        std::cerr << "fuzz: inconsistent feed result (" << fed.rejection << ")\n";
+        std::abort();
+      }
       if (!assembler.complete()) continue;
       const vtr::FlashLidarFrame frame = assembler.frame();
       vtr::PeregrineFrameAssembler again(config);

@@ -3,7 +3,8 @@
 #   vtr_fuzz_targets                  : the target names
 #   vtr_fuzz_target_sources(NAME OUT) : the sources of one target (besides fuzz_support.cc)
 #   vtr_fuzz_target_libs(NAME OUT)    : the libraries it links
-set(vtr_fuzz_targets fuzz_scenario fuzz_sweep fuzz_mesh fuzz_peregrine fuzz_collect)
+set(vtr_fuzz_targets fuzz_scenario fuzz_sweep fuzz_mesh fuzz_peregrine fuzz_collect
+                     fuzz_vehicle_link)
 set(vtr_fuzz_dir ${CMAKE_CURRENT_LIST_DIR})
 
 function(vtr_fuzz_target_sources name out)
@@ -22,7 +23,7 @@ function(vtr_fuzz_target_libs name out)
     set(libs vtr_sweep)
   elseif(name STREQUAL "fuzz_mesh")
     set(libs vtr_engine)
-  elseif(name STREQUAL "fuzz_peregrine")
+  elseif(name STREQUAL "fuzz_peregrine" OR name STREQUAL "fuzz_vehicle_link")
     set(libs vtr_interfaces)
   endif()
   set(${out} ${libs} PARENT_SCOPE)

@@ -28,6 +28,7 @@ TEST(NoSourceTree, EveryShippedScenarioRunsFromACopyOfTheBinary) {
   const std::string source = VTR_SOURCE_DIR;
   ASSERT_NE(dir.rfind(source, 0), 0u) << "the temporary folder lies inside the source tree";
   fs::copy_file(VTR_BINARY, dir + "/vtr");
+  fs::copy_file(VTR_ONBOARD_BINARY, dir + "/vtr-onboard");
   std::ofstream script(dir + "/script.sh");
   script << "set -e\n";
   // Under the sanitizers, LeakSanitizer reads its suppressions from the source tree: a copy.
@@ -44,8 +45,20 @@ TEST(NoSourceTree, EveryShippedScenarioRunsFromACopyOfTheBinary) {
   script << "mount -t tmpfs none '" << source << "'\n"
          << "test ! -e '" << source << "/scenarios'\ncd '" << dir << "'\n";
   for (const ShippedScenario& s : shipped_scenarios()) {
-    script << "./vtr run " << s.name << " --set duration_s=0.1 --out runs/" << s.name
-           << " >/dev/null 2>runs_" << s.name << ".log\n";
+    const std::string name = s.name;
+    if (name != "ground_test_sil") {
+      script << "./vtr run " << name << " --set duration_s=0.1 --out runs/" << name
+             << " >/dev/null 2>runs_" << name << ".log\n";
+      continue;
+    }
+    // The SIL scenario runs as its pair: vtr, then vtr-onboard on the onboard.json it writes.
+    script << "./vtr run " << name
+           << " --set duration_s=0.1 --set sensors.lidar.bridge.camera_port=0"
+           << " --set pipelines.ground_test.flight_code.vehicle_port=0 --out runs/" << name
+           << " >/dev/null 2>runs_" << name << ".log &\n"
+           << "for i in $(seq 1200); do [ -f runs/" << name
+           << "/onboard.json ] && break; sleep 0.1; done\n"
+           << "./vtr-onboard --config runs/" << name << "/onboard.json 2>onboard.log\nwait $!\n";
   }
   // The resolved scenario names its meshes as shipped files, so it reruns anywhere.
   script << "./vtr run runs/mesh_drop/scenario.resolved.yaml --out rerun >/dev/null 2>rerun.log\n"

@@ -96,6 +96,49 @@ TEST(PeregrineCodec, CorruptAndShortPacketsAreRejectedNotFatal) {
   EXPECT_NE(assembler.accept(garbage), "");
 }
 
+TEST(PeregrineCodec, OlderSequencesAreStaleNewerOnesDropTheIncompleteFrame) {
+  const PeregrineStreamConfig config;
+  FlashLidarFrame f = test_frame();
+  f.sequence = 7;
+  const auto p7 = packetize_peregrine_frame(f, config);
+  f.sequence = 8;
+  const auto p8 = packetize_peregrine_frame(f, config);
+  PeregrineFrameAssembler assembler(config);
+  PeregrineFeedResult r = assembler.feed(p7[0]);
+  EXPECT_EQ(r.rejection, "");
+  EXPECT_TRUE(r.started_frame);
+  EXPECT_FALSE(r.dropped_sequence.has_value());
+  EXPECT_TRUE(assembler.incomplete());
+  r = assembler.feed(p8[4]);  // newer: frame 7 is dropped
+  EXPECT_EQ(r.rejection, "");
+  EXPECT_TRUE(r.started_frame);
+  EXPECT_EQ(r.dropped_sequence, 7u);
+  EXPECT_EQ(assembler.sequence(), 8u);
+  r = assembler.feed(p7[1]);  // older: stale, frame 8 is kept
+  EXPECT_TRUE(r.stale);
+  EXPECT_EQ(r.rejection, "stale packet 1 of frame 7 (current frame 8)");
+  EXPECT_EQ(assembler.accept(p8[4]), "duplicate packet 4 of frame 8");
+  for (std::size_t p = 0; p < p8.size(); ++p) {
+    if (p != 4) {
+      EXPECT_EQ(assembler.accept(p8[p]), "") << p;
+    }
+  }
+  EXPECT_TRUE(assembler.complete());
+  EXPECT_FALSE(assembler.abandon().has_value());  // a complete frame is not abandoned
+  // A new frame after a complete one drops nothing.
+  f.sequence = 9;
+  const auto p9 = packetize_peregrine_frame(f, config);
+  r = assembler.feed(p9[2]);
+  EXPECT_FALSE(r.dropped_sequence.has_value());
+  EXPECT_EQ(assembler.abandon(), 9u);
+  EXPECT_FALSE(assembler.incomplete());
+  EXPECT_FALSE(assembler.complete());
+  EXPECT_EQ(assembler.accept(p9[3]), "stale packet 3 of frame 9 (current frame 9, abandoned)");
+  assembler.reset();
+  EXPECT_EQ(assembler.accept(p7[0]), "");  // a fresh stream accepts any sequence
+  EXPECT_EQ(assembler.sequence(), 7u);
+}
+
 TEST(PeregrineCodec, CommandsOfTables2And3RoundTrip) {
   const auto config = peregrine_configuration_commands();
   EXPECT_EQ(encode_peregrine_command(config[4]),
