@@ -165,22 +165,41 @@ bool PeregrineFrameAssembler::complete() const {
          std::all_of(received_.begin(), received_.end(), [](bool r) { return r; });
 }
 
+namespace {
+
+// Pixel i of `f` as the host reads it from its 32-bit word: range (NaN for no return), intensity
+// and the valid/saturated flags.
+void decode_pixel(std::uint32_t pixel, std::size_t i, FlashLidarFrame& f) {
+  const double range = peregrine_pixel_range_m(pixel);
+  f.intensity_counts[i] = peregrine_pixel_intensity(pixel);
+  if (range <= 0.0) {
+    f.range_m[i] = std::numeric_limits<float>::quiet_NaN();
+    f.flags[i] = kLidarNoReturn;
+    return;
+  }
+  f.range_m[i] = static_cast<float>(range);
+  f.flags[i] = f.intensity_counts[i] >= 0xFFF ? (kLidarValid | kLidarSaturated) : kLidarValid;
+}
+
+}  // namespace
+
+void round_to_peregrine_wire(FlashLidarFrame& frame) {
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const double range = frame.is_valid(i) ? frame.range_m[i] : 0.0;  // as packetize encodes it
+    decode_pixel(encode_peregrine_pixel(range, frame.intensity_counts[i]), i, frame);
+  }
+}
+
 FlashLidarFrame PeregrineFrameAssembler::frame() const {
   FlashLidarFrame f;
   f.sequence = sequence_.value_or(0);
   f.width = config_.width;
   f.height = config_.height;
   const std::size_t n = f.size();
-  f.range_m.assign(n, std::numeric_limits<float>::quiet_NaN());
-  f.intensity_counts.assign(n, 0);
-  f.flags.assign(n, kLidarNoReturn);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double range = peregrine_pixel_range_m(pixels_[i]);
-    f.intensity_counts[i] = peregrine_pixel_intensity(pixels_[i]);
-    if (range <= 0.0) continue;
-    f.range_m[i] = static_cast<float>(range);
-    f.flags[i] = f.intensity_counts[i] >= 0xFFF ? (kLidarValid | kLidarSaturated) : kLidarValid;
-  }
+  f.range_m.resize(n);
+  f.intensity_counts.resize(n);
+  f.flags.resize(n);
+  for (std::size_t i = 0; i < n; ++i) decode_pixel(pixels_[i], i, f);
   return f;
 }
 

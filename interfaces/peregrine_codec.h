@@ -45,6 +45,12 @@ struct PeregrineStreamConfig {
 /// first pixel (u32), pixel count (u16), reserved (u16).
 inline constexpr std::size_t kPeregrineHeaderBytes = 16;
 
+/// Rounds a frame in place to what a host reads off the wire: each pixel encoded and decoded (range
+/// in 2^-6 ft, NaN and no-return flags for pixels that are not valid returns, 12-bit intensity,
+/// saturated at 4095), exactly as packetize_peregrine_frame + PeregrineFrameAssembler give it,
+/// without the packets. Metadata is kept.
+void round_to_peregrine_wire(FlashLidarFrame& frame);
+
 /// Splits a frame into packets_per_frame UDP payloads (row-major pixel order).
 std::vector<std::string> packetize_peregrine_frame(const FlashLidarFrame& frame,
                                                    const PeregrineStreamConfig& config);

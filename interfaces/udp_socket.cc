@@ -26,6 +26,10 @@ bool is_ipv4_address(const std::string& address) {
   return inet_pton(AF_INET, address.c_str(), &parsed) == 1;
 }
 
+bool is_loopback_address(const std::string& address) {
+  return address.rfind("127.", 0) == 0;
+}
+
 namespace {
 
 /// Parses a dotted quad + port into a sockaddr_in; false if the address is not a dotted quad.

@@ -17,6 +17,9 @@ inline constexpr std::size_t kMaxUdpPayloadBytes = 65507;
 /// True when `address` is an IPv4 dotted quad ("127.0.0.1"; inet_pton).
 bool is_ipv4_address(const std::string& address);
 
+/// True when `address` is in 127.0.0.0/8 (this machine).
+bool is_loopback_address(const std::string& address);
+
 /// An IPv4 UDP address, dotted quad + port.
 struct UdpEndpoint {
   std::string address = "127.0.0.1";  ///< dotted quad, e.g. "127.0.0.1" or "0.0.0.0" (any)

@@ -23,10 +23,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-bool is_loopback(const std::string& address) {
-  return address.rfind("127.", 0) == 0;
-}
-
 // Seconds as a person writes them: "30", "0.25".
 std::string seconds_text(double s) {
   std::ostringstream out;
@@ -49,7 +45,7 @@ class Host {
     camera.camera = config.camera.camera;
     camera.local = config.camera.local;
     // A camera off this machine cannot answer a socket bound to loopback: listen everywhere.
-    if (!is_loopback(camera.camera.address) && is_loopback(camera.local.address))
+    if (!is_loopback_address(camera.camera.address) && is_loopback_address(camera.local.address))
       camera.local.address = "0.0.0.0";
     camera.stream.width = config.camera.width;
     camera.stream.height = config.camera.height;

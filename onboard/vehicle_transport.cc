@@ -61,7 +61,7 @@ std::unique_ptr<VehicleTransport> open_vehicle_transport(const OnboardVehicleCon
         std::move(*port), "serial " + vehicle.device + " at " + std::to_string(vehicle.baud));
   }
   // The local socket: loopback for a loopback vehicle, every interface otherwise.
-  const bool loopback = vehicle.address.address.rfind("127.", 0) == 0;
+  const bool loopback = is_loopback_address(vehicle.address.address);
   std::optional<UdpSocket> socket =
       UdpSocket::bind({loopback ? "127.0.0.1" : "0.0.0.0", 0}, &error);
   if (!socket) throw std::runtime_error("vehicle link: " + error);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <thread>
 
 #include "engine/input_error.h"
 #include "engine/number_format.h"
@@ -180,7 +179,6 @@ void OnboardLink::receive_available(int timeout_ms) {
 void OnboardLink::handle(const VehicleMessage& message, Clock::time_point now) {
   if (const auto* status = std::get_if<HostStatusMessage>(&message)) {
     status_ = *status;
-    have_status_ = true;
     return;
   }
   bool skipped = false;
@@ -198,7 +196,7 @@ void OnboardLink::handle(const VehicleMessage& message, Clock::time_point now) {
   const double latency_ms = 1e3 * seconds_between(it->sent_wall, now);
   // Free-running: an answer that comes after the next frame went out is late. (Lockstep waits for
   // every answer by design.)
-  const bool late = p_.mode != "lockstep" && any_sent_ && newest_sent_ != it->sequence;
+  const bool late = p_.mode != "lockstep" && newest_sent_ != it->sequence;
   if (late) ++late_;
   if (!skipped) {
     latency_ms_.push_back(latency_ms);
@@ -237,7 +235,6 @@ void OnboardLink::frame_captured(std::uint32_t sequence, double stamp_s, bool se
   pending.sent_wall = Clock::now();
   pending_.push_back(pending);
   newest_sent_ = sequence;
-  any_sent_ = true;
   ++frames_sent_;
 }
 

@@ -111,12 +111,10 @@ class OnboardLink {
   std::deque<Pending> pending_;
   std::vector<VehicleMessage> ready_;  // answers received, not yet handed out
   HostStatusMessage status_;
-  bool have_status_ = false;
   std::unique_ptr<StreamedFile> log_;  // bridge.csv
   std::chrono::steady_clock::time_point wall_start_;
   double sim_start_s_ = -1.0;
   std::uint32_t newest_sent_ = 0;
-  bool any_sent_ = false;
   std::vector<double> latency_ms_;
   std::uint64_t frames_sent_ = 0, frames_not_sent_ = 0, answers_ = 0, skipped_ = 0, late_ = 0;
   std::uint64_t unanswered_ = 0;

@@ -294,6 +294,8 @@ class ProbeDrogueApproach final : public SimPipeline {
           Eigen::Vector3d(c->velocity_N_mps[0], c->velocity_N_mps[1], c->velocity_N_mps[2]);
       const bool closing = phase() == RefuellingPhase::kClosure;
       if (closing && !was_closing_) onboard_closure_s_ = frame_stamps_.at(c->frame_sequence);
+      // Answers come in frame order: this frame's stamp and older ones are needed no more.
+      frame_stamps_.erase(frame_stamps_.begin(), frame_stamps_.upper_bound(c->frame_sequence));
       was_closing_ = closing;
     }
   }
@@ -350,7 +352,7 @@ class ProbeDrogueApproach final : public SimPipeline {
   std::vector<double> coupling_loads_n_;  // load through the latched coupling each step, N
   std::unique_ptr<StreamedFile> estimates_;
   std::unique_ptr<OnboardLink> link_;             // flight_code onboard: the vehicle link
-  std::map<std::uint32_t, double> frame_stamps_;  // onboard: each sent frame's stamp, seconds
+  std::map<std::uint32_t, double> frame_stamps_;  // onboard: unanswered frames' stamps, seconds
   std::optional<double> onboard_closure_s_;
   bool was_closing_ = false;
   double world_time_s_ = 0.0;  // onboard: the time of the step being handled

@@ -19,23 +19,6 @@ std::string frame_stem(std::uint64_t seq) {
   return sequence_stem(seq);
 }
 
-// The frame as a host receives it over the Peregrine link: its packets reassembled (range in
-// 2^-6 ft, 12-bit intensity, dead pixels as no return); the metadata stays.
-void round_to_peregrine_wire(FlashLidarFrame& frame) {
-  PeregrineStreamConfig stream;
-  stream.width = frame.width;
-  stream.height = frame.height;
-  // In memory only: as few packets as the header's 16-bit pixel count allows.
-  stream.packets_per_frame = static_cast<int>((frame.size() + 59999) / 60000);
-  PeregrineFrameAssembler assembler(stream);
-  for (const std::string& payload : packetize_peregrine_frame(frame, stream))
-    assembler.accept(payload);
-  FlashLidarFrame wire = assembler.frame();
-  frame.range_m = std::move(wire.range_m);
-  frame.intensity_counts = std::move(wire.intensity_counts);
-  frame.flags = std::move(wire.flags);
-}
-
 std::unique_ptr<PeregrineCamera> make_camera_bridge(const std::string& sensor,
                                                     const FlashLidarParams& params,
                                                     std::uint64_t seed) {

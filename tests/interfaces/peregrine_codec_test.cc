@@ -73,6 +73,41 @@ TEST(PeregrineCodec, FrameRoundTripsThrough11Packets) {
   }
 }
 
+TEST(PeregrineCodec, RoundingToTheWireIsWhatThePacketsCarry) {
+  FlashLidarFrame f = test_frame();
+  f.flags[7] = kLidarValid | kLidarDead;  // dead: no return on the wire
+  f.intensity_counts[8] = 4095;           // saturated
+  f.range_m[9] = 2000.0f;                 // beyond 1023.98 ft: clamped
+  f.p_WS_m = {1, 2, 3};
+  // The reference: the frame through its 11 packets and the host's assembler.
+  const PeregrineStreamConfig config;
+  PeregrineFrameAssembler assembler(config);
+  for (const std::string& packet : packetize_peregrine_frame(f, config)) assembler.accept(packet);
+  const FlashLidarFrame wire = assembler.frame();
+  FlashLidarFrame rounded = f;
+  round_to_peregrine_wire(rounded);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    ASSERT_EQ(std::isnan(rounded.range_m[i]), std::isnan(wire.range_m[i])) << i;
+    if (!std::isnan(wire.range_m[i])) {
+      ASSERT_EQ(rounded.range_m[i], wire.range_m[i]) << i;
+    }
+    ASSERT_EQ(rounded.intensity_counts[i], wire.intensity_counts[i]) << i;
+    ASSERT_EQ(rounded.flags[i], wire.flags[i]) << i;
+  }
+  EXPECT_TRUE(std::isnan(rounded.range_m[7]));
+  EXPECT_EQ(rounded.flags[8], kLidarValid | kLidarSaturated);
+  EXPECT_FLOAT_EQ(rounded.range_m[9], static_cast<float>(kPeregrineMaxRange_ft * kMetresPerFoot));
+  EXPECT_EQ(rounded.p_WS_m, f.p_WS_m);  // metadata kept
+  // Rounding twice changes nothing: what the wire carries, it carries again.
+  FlashLidarFrame twice = rounded;
+  round_to_peregrine_wire(twice);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!std::isnan(rounded.range_m[i])) {
+      ASSERT_EQ(twice.range_m[i], rounded.range_m[i]) << i;
+    }
+  }
+}
+
 TEST(PeregrineCodec, CorruptAndShortPacketsAreRejectedNotFatal) {
   const auto packets = packetize_peregrine_frame(test_frame(), {});
   PeregrineFrameAssembler assembler({});
