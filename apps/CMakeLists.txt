@@ -1,8 +1,8 @@
 # The subcommands as one library, so that the program and the tests that call a command directly
 # (describe, calibration-images) compile each source once.
 add_library(vtr_app_commands STATIC cli_commands.cc progress_bar.cc scenario_source.cc
-            sweep_commands.cc report_command.cc dataset_command.cc describe_command.cc
-            calibration_images_command.cc)
+            sweep_commands.cc sweep_slurm_command.cc report_command.cc dataset_command.cc
+            describe_command.cc calibration_images_command.cc)
 target_link_libraries(vtr_app_commands PUBLIC vtr_engine vtr_models vtr_sensors vtr_pipelines
                       vtr_sweep vtr_report vtr_dataset CLI11::CLI11)
 target_include_directories(vtr_app_commands PUBLIC ${PROJECT_SOURCE_DIR})

@@ -37,7 +37,7 @@ const char* const kRunFiles[] = {"summary.json",
                                  "report.html"};
 const char* const kRunDirs[] = {"frames", "report"};
 
-// One of kRunFiles or kRunDirs, a temp file of one (NAME.tmp-PID-N), or the log `vtr sweep`
+// One of kRunFiles or kRunDirs, a temp file of one (NAME.tmp-HOST-PID-N), or the log `vtr sweep`
 // opens for the run before starting it (kept: the run itself writes its stderr there).
 bool is_run_entry(const std::string& name) {
   if (name == "vtr.log") return true;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "apps/scenario_source.h"
+#include "apps/sweep_slurm_command.h"
 #include "engine/atomic_file.h"
 #include "engine/input_error.h"
 #include "engine/scenario_loader.h"
@@ -15,13 +16,6 @@
 
 namespace vtr {
 namespace {
-
-std::string self_executable() {
-  std::error_code ec;
-  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the vtr executable (/proc/self/exe)");
-  return path.string();
-}
 
 // Loads every run's scenario once, so a bad axis path or value fails before anything runs. The
 // message names the sweep file and the line of the axis that caused it.
@@ -56,6 +50,46 @@ void validate_runs(const SweepPlan& plan) {
 
 }  // namespace
 
+std::string self_executable() {
+  std::error_code ec;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the vtr executable (/proc/self/exe)");
+  return path.string();
+}
+
+SweepPlan load_and_validate_sweep(const std::string& sweep_file) {
+  SweepPlan plan = plan_sweep(load_sweep_file(sweep_file));
+  validate_runs(plan);
+  return plan;
+}
+
+std::string sweep_directory(const SweepPlan& plan, const std::string& out_dir) {
+  const std::string sweep_dir = out_dir.empty() ? "sweeps/" + plan.spec.name : out_dir;
+  // The directory, or the nearest of its parents that exists, must be a directory.
+  std::error_code ec;
+  for (std::filesystem::path p = std::filesystem::absolute(sweep_dir); !p.empty();
+       p = p.parent_path()) {
+    if (!std::filesystem::exists(p, ec)) continue;
+    if (!std::filesystem::is_directory(p, ec))
+      throw_option_error("--out", p.string() + " is a file, not a directory");
+    break;
+  }
+  // Resuming is the default, but only into a directory of the same sweep (by name): runs keep
+  // their ids when values or seeds are added, so a grown sweep resumes into its old directory.
+  if (std::filesystem::exists(sweep_dir + "/manifest.json")) {
+    std::string other;
+    try {
+      other = read_sweep_manifest(sweep_dir).spec.name;
+    } catch (const std::exception&) {
+      other = "(unreadable manifest.json)";
+    }
+    if (other != plan.spec.name)
+      throw_option_error("--out", sweep_dir + " holds the sweep '" + other + "', not '" +
+                                      plan.spec.name + "'; choose another --out");
+  }
+  return sweep_dir;
+}
+
 void parse_shard(const std::string& text, int& shard, int& count) {
   const std::size_t slash = text.find('/');
   try {
@@ -72,24 +106,11 @@ void parse_shard(const std::string& text, int& shard, int& count) {
 }
 
 int sweep_command(const SweepCommand& command, const std::atomic<bool>& stop) {
-  const SweepPlan plan = plan_sweep(load_sweep_file(command.sweep_file));
+  if (command.slurm) return sweep_slurm_command(command, stop);
   SweepOptions options;
   if (!command.shard.empty()) parse_shard(command.shard, options.shard, options.shard_count);
-  validate_runs(plan);
-  options.sweep_dir = command.out_dir.empty() ? "sweeps/" + plan.spec.name : command.out_dir;
-  // Resuming is the default, but only into a directory of the same sweep (by name): runs keep
-  // their ids when values or seeds are added, so a grown sweep resumes into its old directory.
-  if (std::filesystem::exists(options.sweep_dir + "/manifest.json")) {
-    std::string other;
-    try {
-      other = read_sweep_manifest(options.sweep_dir).spec.name;
-    } catch (const std::exception&) {
-      other = "(unreadable manifest.json)";
-    }
-    if (other != plan.spec.name)
-      throw_option_error("--out", options.sweep_dir + " holds the sweep '" + other + "', not '" +
-                                      plan.spec.name + "'; choose another --out");
-  }
+  const SweepPlan plan = load_and_validate_sweep(command.sweep_file);
+  options.sweep_dir = sweep_directory(plan, command.out_dir);
   options.vtr_binary = self_executable();
   options.jobs = command.jobs;
   options.progress_bar = isatty(STDERR_FILENO) != 0;

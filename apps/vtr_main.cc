@@ -129,10 +129,49 @@ int main(int argc, char** argv) {
       app.add_subcommand("sweep", "Run every point of a parameter sweep (resumes by default)");
   sweep_app->add_option("sweep_file", sweep.sweep_file, "Sweep YAML file")->required();
   sweep_app->add_option("--out", sweep.out_dir, "Sweep directory (default: sweeps/NAME)");
-  sweep_app->add_option("--jobs,-j", sweep.jobs, "Runs in parallel (processes)")
+  CLI::Option* jobs_option =
+      sweep_app->add_option("--jobs,-j", sweep.jobs, "Runs in parallel (processes)")
+          ->capture_default_str()
+          ->check(whole_number(1, 256));
+  CLI::Option* shard_option =
+      sweep_app->add_option("--shard", sweep.shard, "Run only shard I of N, e.g. --shard 2/8");
+  CLI::Option* slurm_flag = sweep_app->add_flag(
+      "--slurm", sweep.slurm,
+      "Submit to SLURM: a job array (task I runs shard I/N) and a collect job after it; "
+      "submitting again resumes (only the shards with runs to do)");
+  slurm_flag->excludes(shard_option)->excludes(jobs_option);
+  sweep_app
+      ->add_option("--array", sweep.slurm_options.array_tasks,
+                   "With --slurm: tasks of the job array (default one per run, at most 1000)")
+      ->check(whole_number(1, vtr::kMaxSlurmArrayTasks))
+      ->needs(slurm_flag);
+  sweep_app
+      ->add_option("--cpus-per-task", sweep.slurm_options.cpus_per_task,
+                   "With --slurm: CPUs per task = runs a task runs at a time")
       ->capture_default_str()
-      ->check(whole_number(1, 256));
-  sweep_app->add_option("--shard", sweep.shard, "Run only shard I of N, e.g. --shard 2/8");
+      ->check(whole_number(1, vtr::kMaxSlurmCpusPerTask))
+      ->needs(slurm_flag);
+  sweep_app
+      ->add_option("--max-running", sweep.slurm_options.max_running,
+                   "With --slurm: most tasks running at once (--array=...%M; default no limit)")
+      ->check(whole_number(1, vtr::kMaxSlurmArrayTasks))
+      ->needs(slurm_flag);
+  sweep_app
+      ->add_option("--partition", sweep.slurm_options.partition,
+                   "With --slurm: partition (default: the cluster's)")
+      ->needs(slurm_flag);
+  sweep_app
+      ->add_option("--time", sweep.slurm_options.time_limit,
+                   "With --slurm: time limit per task, HH:MM:SS or D-HH:MM:SS")
+      ->needs(slurm_flag);
+  sweep_app
+      ->add_option("--sbatch-arg", sweep.slurm_options.sbatch_args,
+                   "With --slurm: one more sbatch option for both jobs, e.g. --sbatch-arg "
+                   "--account=proj (repeatable)")
+      ->allow_extra_args(false)  // one word per --sbatch-arg: the sweep file stays the file
+      ->needs(slurm_flag);
+  sweep_app->add_flag("--dry-run", sweep.dry_run, "With --slurm: write the scripts, submit nothing")
+      ->needs(slurm_flag);
 
   std::string collect_dir;
   std::vector<std::string> collect_from;
@@ -212,8 +251,18 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // `--sbatch-arg --account=proj`: the value is itself an option, which CLI11 would read as one
+  // of vtr's; glue each --sbatch-arg to the word after it (as --sbatch-arg=--account=proj).
+  std::vector<std::string> words(argv, argv + argc);
+  for (std::size_t i = 1; i + 1 < words.size(); ++i)
+    if (words[i] == "--sbatch-arg") {
+      words[i] += "=" + words[i + 1];
+      words.erase(words.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    }
+  std::vector<char*> word_pointers;
+  for (std::string& word : words) word_pointers.push_back(word.data());
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(word_pointers.size()), word_pointers.data());
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -39,10 +40,22 @@ int open_for_writing(const std::string& path) {
   return ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
 }
 
-// A temp name no other writer of the same path uses at the same time (process id, counter).
+// This machine's name as a file-name part ([A-Za-z0-9.-], at most 64 characters).
+std::string host_name_part() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "host";
+  std::string part;
+  for (const char* c = name; *c != '\0' && part.size() < 64; ++c)
+    part += std::isalnum(static_cast<unsigned char>(*c)) || *c == '.' || *c == '-' ? *c : '_';
+  return part.empty() ? "host" : part;
+}
+
+// A temp name no other writer of the same path uses at the same time: host, process id and
+// counter (the tasks of a SLURM array write one sweep's manifest from several nodes at once).
 std::string unique_temp_path(const std::string& path) {
   static std::atomic<unsigned long> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  static const std::string host = host_name_part();
+  return path + ".tmp-" + host + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
 }  // namespace

@@ -22,8 +22,9 @@ packages=(
   libopencv-dev libopen3d-dev
 )
 # The test suite also opens the HTML reports in headless Chromium (tests/integration/report_test)
-# and smoke-runs every benchmark, the MuJoCo peer included (bench/CMakeLists.txt).
-if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation libmujoco-dev); fi
+# and smoke-runs every benchmark, the MuJoCo peer included (bench/CMakeLists.txt). The cluster
+# test (label cluster) starts its own one-node SLURM: munged, slurmctld and slurmd.
+if [ "${1:-build}" = test ]; then packages+=(chromium fonts-liberation libmujoco-dev slurm-wlm munge); fi
 # bench/run: the MuJoCo renderer is the peer that the rendering benchmarks compare against.
 if [ "${1:-build}" = bench ]; then packages+=(libmujoco-dev); fi
 # tests/fuzz: libFuzzer and the sanitizer runtimes come with Debian's clang 14. The asan preset is

@@ -134,6 +134,12 @@ set(vtr_release_only_calibration_images_command_test
     # CalibrationImages.RecoversABarrelDistortedCamera: the same render-and-calibrate, k1 = -0.1
     # instead of 0; PosesCoverTheImageAndRepeatWithTheSeed renders the k1 = 0 camera (6 s)
     CalibrationImages.StereoCalibrateRecoversTheBaselineAndFocalLength)
+set(vtr_release_only_slurm_cluster_test
+    # A real one-node SLURM cluster (root, slurm-wlm and munge, 30 s): SweepSlurm.* (a fake
+    # sbatch and squeue) and SlurmClient.* run the same `vtr sweep --slurm` code under the
+    # sanitizers
+    SlurmCluster.RunsAnArrayJob
+    SlurmCluster.SweepEqualsTheLocalSweepAndAScancelledSweepResumes)
 
 # vtr_test(NAME SOURCE LIBS... [LABELS l1;l2]) registers one test file. The files are not one program
 # each: every file with the same labels joins one program, tests/vtr_tests_<labels> (for example
@@ -166,6 +172,8 @@ function(vtr_test name source)
 endfunction()
 
 # The test programs, made once every vtr_test() of this directory has been read.
+# GoogleTest prints "[  SKIPPED ]" for a GTEST_SKIP(): ctest then reports the case as skipped.
+set(vtr_skipped_case "SKIP_REGULAR_EXPRESSION \"\\\\[  SKIPPED \\\\]\"")
 function(vtr_finish_tests)
   get_property(groups GLOBAL PROPERTY vtr_test_groups)
   foreach(group ${groups})
@@ -220,10 +228,13 @@ function(vtr_finish_tests)
            "endif()\n")
     elseif(NOT release_only)
       # Integration cases run for seconds each: one ctest test per case, spread over the cores.
+      # A case that GTEST_SKIP()s (no root, no SLURM) shows as "Skipped" with its reason, not as
+      # passed (one case per ctest test, so no passing case is hidden by it).
       gtest_discover_tests(${program} TEST_LIST ${program}_tests DISCOVERY_TIMEOUT 60)
       file(WRITE ${labels_file}
            "if(${program}_tests)\n"
-           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20)\n"
+           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20\n"
+           "                       ${vtr_skipped_case})\n"
            "endif()\n")
     else()
       gtest_discover_tests(${program} TEST_FILTER "-${filter}" TEST_LIST ${program}_tests
@@ -232,11 +243,13 @@ function(vtr_finish_tests)
                            DISCOVERY_TIMEOUT 60)
       file(WRITE ${labels_file}
            "if(${program}_tests)\n"
-           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20)\n"
+           "  set_tests_properties(\${${program}_tests} PROPERTIES LABELS \"${label}\" COST 20\n"
+           "                       ${vtr_skipped_case})\n"
            "endif()\n"
            "if(${program}_release_only)\n"
            "  set_tests_properties(\${${program}_release_only}\n"
-           "                       PROPERTIES LABELS \"${label};release-only\" COST 20)\n"
+           "                       PROPERTIES LABELS \"${label};release-only\" COST 20\n"
+           "                       ${vtr_skipped_case})\n"
            "endif()\n")
     endif()
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
@@ -331,9 +344,17 @@ vtr_test(refuelling_adaptor_render_test models/refuelling_adaptor_render_test.cc
 vtr_test(sweep_plan_test engine/sweep/sweep_plan_test.cc LIBS vtr_sweep vtr_test_support)
 vtr_test(sweep_spec_test engine/sweep/sweep_spec_test.cc LIBS vtr_sweep vtr_test_support)
 vtr_test(sweep_test integration/sweep_test.cc LIBS vtr_sweep vtr_test_support LABELS integration)
+vtr_test(sweep_slurm_test integration/sweep_slurm_test.cc LIBS vtr_sweep vtr_test_support
+         LABELS integration)
+vtr_test(slurm_cluster_test integration/slurm_cluster_test.cc LIBS vtr_sweep vtr_test_support
+         LABELS "integration;cluster")
 vtr_test(report_test integration/report_test.cc LIBS vtr_test_support LABELS "integration;browser")
 vtr_test(dataset_test integration/dataset_test.cc LIBS vtr_test_support LABELS "integration;render")
 vtr_test(progress_meter_test engine/sweep/progress_meter_test.cc LIBS vtr_sweep)
+vtr_test(run_program_test engine/sweep/run_program_test.cc LIBS vtr_sweep vtr_test_support)
+vtr_test(slurm_client_test engine/sweep/slurm_client_test.cc LIBS vtr_sweep vtr_test_support)
+vtr_test(slurm_job_scripts_test engine/sweep/slurm_job_scripts_test.cc LIBS vtr_sweep
+         vtr_test_support)
 vtr_test(dataset_card_test engine/dataset/dataset_card_test.cc LIBS vtr_dataset)
 
 # Airborne probe and drogue (issue 6).

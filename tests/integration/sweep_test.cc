@@ -17,6 +17,7 @@
 
 #include "engine/csv_table.h"
 #include "engine/sweep/sweep_record.h"
+#include "tests/integration/sweep_fixture.h"
 #include "tests/test_support.h"
 
 extern char** environ;
@@ -30,32 +31,15 @@ const std::string kVtr = VTR_BINARY;
 // A sweep file in `dir` over the ground test, `duration_s` long runs: FOV x 3 seeds.
 std::string write_sweep(const std::string& dir, double duration_s,
                         const std::string& fovs = "[30, 45]", int seeds = 3) {
-  const std::string scenario =
-      fs::relative(VTR_SOURCE_DIR "/scenarios/ground_test_fov30.yaml", dir).string();
-  std::ofstream(dir + "/sweep.yaml")
-      << "name: small\nscenario: " << scenario << "\nset: {duration_s: " << duration_s
-      << ", sensors.lidar.record: false, record.overlay: false}\n"
-      << "grid:\n  sensors.lidar.fov_deg: " << fovs << "\nseeds: " << seeds << "\n";
-  return dir + "/sweep.yaml";
+  return test::write_ground_test_sweep(dir, duration_s, fovs, seeds);
 }
 
-// results.csv without the wall-clock columns.
 CsvTable deterministic_part(const std::string& path) {
-  CsvTable table = read_csv_file(path);
-  for (int c = static_cast<int>(table.header.size()) - 1; c >= 0; --c) {
-    if (!is_wall_clock_column(table.header[c])) continue;
-    table.header.erase(table.header.begin() + c);
-    for (auto& row : table.rows) row.erase(row.begin() + c);
-  }
-  return table;
+  return test::results_without_wall_clock(path);
 }
 
 std::size_t complete_runs(const std::string& sweep_dir) {
-  std::size_t n = 0;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(sweep_dir + "/runs", ec))
-    n += run_is_complete(entry.path().string());
-  return n;
+  return test::complete_run_count(sweep_dir);
 }
 
 TEST(Sweep, WritesOneRowPerRunWithParamsAndMetricsAndIsIndependentOfJobs) {
@@ -131,18 +115,56 @@ TEST(Sweep, ShardsCollectedGiveTheUnshardedResult) {
 TEST(Sweep, SlurmArrayScriptRunsItsShardIntoTheSharedDirectory) {
   const std::string dir = test::make_temp_dir("sweep-slurm");
   const std::string sweep = write_sweep(dir, 2.0);
+  // The binary three ways, each task from another directory than the repository: VTR; `vtr` on
+  // PATH; build/release/apps/vtr under the submission directory.
+  fs::create_directories(dir + "/bin");
+  fs::create_symlink(kVtr, dir + "/bin/vtr");
+  fs::create_directories(dir + "/repo/build/release/apps");
+  fs::create_symlink(kVtr, dir + "/repo/build/release/apps/vtr");
+  const std::string no_vtr = "env -u VTR PATH=/usr/bin:/bin ";
+  const std::string finds[] = {"VTR=" + kVtr + " ",
+                               "env -u VTR PATH=" + dir + "/bin:/usr/bin:/bin ",
+                               no_vtr + "SLURM_SUBMIT_DIR=" + dir + "/repo "};
   // What SLURM sets for the tasks of `sbatch --array=1-3`.
   for (int task = 1; task <= 3; ++task) {
-    ASSERT_EQ(
-        test::run_shell("VTR=" + kVtr + " SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
-                        " SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 SLURM_CPUS_PER_TASK=1 "
-                        "bash " VTR_SOURCE_DIR "/scripts/slurm/vtr_sweep_array.sbatch " +
-                        sweep + " " + dir + "/shared >/dev/null 2>&1"),
-        0);
+    ASSERT_EQ(test::run_shell("cd / && " + finds[task - 1] +
+                              "SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+                              " SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 "
+                              "SLURM_CPUS_PER_TASK=1 bash " VTR_SOURCE_DIR
+                              "/scripts/slurm/vtr_sweep_array.sbatch " +
+                              sweep + " " + dir + "/shared >/dev/null 2>&1"),
+              0)
+        << task;
     EXPECT_TRUE(fs::exists(dir + "/shared/results.shard-" + std::to_string(task) + "-of-3.csv"));
   }
   ASSERT_EQ(test::run_shell(kVtr + " collect " + dir + "/shared >/dev/null 2>&1"), 0);
   EXPECT_EQ(read_csv_file(dir + "/shared/results.csv").rows.size(), 6u);
+  // With the shard count given, a resubmission of only task 2 of 3 (`sbatch --array=2`) runs
+  // shard 2/3: its two runs, cleared here, come back; the others stay as they are.
+  const CsvTable before = deterministic_part(dir + "/shared/results.csv");
+  fs::remove(dir + "/shared/results.shard-2-of-3.csv");
+  for (const std::size_t index : {1u, 4u})
+    fs::remove_all(dir + "/shared/runs/" + before.rows[index][0]);
+  ASSERT_EQ(test::run_shell("cd / && VTR=" + kVtr +
+                            " SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=2 "
+                            "SLURM_ARRAY_TASK_MAX=2 SLURM_ARRAY_TASK_COUNT=1 SLURM_CPUS_PER_TASK=1 "
+                            "bash " VTR_SOURCE_DIR "/scripts/slurm/vtr_sweep_array.sbatch " +
+                            sweep + " " + dir + "/shared 3 >/dev/null 2>&1"),
+            0);
+  EXPECT_TRUE(fs::exists(dir + "/shared/results.shard-2-of-3.csv"));
+  EXPECT_EQ(complete_runs(dir + "/shared"), 6u);
+  // No binary anywhere: exit 2 and what to do, not bash's "No such file" (exit 127).
+  std::string err;
+  EXPECT_EQ(test::run_shell("cd / && " + no_vtr +
+                                "SLURM_SUBMIT_DIR=/ SLURM_ARRAY_TASK_ID=1 "
+                                "SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 bash " VTR_SOURCE_DIR
+                                "/scripts/slurm/vtr_sweep_array.sbatch " +
+                                sweep + " " + dir + "/shared 2>&1",
+                            &err),
+            2);
+  EXPECT_NE(err.find("no vtr binary: set VTR=/absolute/path/to/vtr when submitting"),
+            std::string::npos)
+      << err;
 }
 
 TEST(Sweep, CollectRefusesAManifestWhoseRunsAreNotItsOwnAndTouchesNothing) {
