@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -49,10 +50,12 @@ void refuse_if_queued(const std::string& squeue, const std::vector<std::string>&
   const std::vector<QueuedJob> queued = queued_jobs_of(squeue, scripts);
   if (queued.empty()) return;
   std::string listed, ids, cancel;
+  std::vector<std::string> seen;  // job ids: "123" of "123_4" and "123_[5-8]"
   for (const QueuedJob& job : queued) {
-    const std::string id = job.id.substr(0, job.id.find('_'));
     listed += (listed.empty() ? "" : ", ") + job.id + " (" + job.state + ")";
-    if ((" " + cancel + " ").find(" " + id + " ") != std::string::npos) continue;
+    const std::string id = job.id.substr(0, job.id.find('_'));
+    if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
+    seen.push_back(id);
     ids += (ids.empty() ? "" : ",") + id;
     cancel += (cancel.empty() ? "" : " ") + id;
   }

@@ -26,6 +26,12 @@ std::string message_of(const ProgramOutput& output) {
   return "exit code " + std::to_string(output.exit_code) + ", no message";
 }
 
+// Why a call of `program` that ran past kSlurmCommandTimeoutS was killed.
+std::string no_answer(const std::string& program) {
+  return program + " did not answer in " + std::to_string(static_cast<int>(kSlurmCommandTimeoutS)) +
+         " s (is slurmctld reachable? `sinfo` tells)";
+}
+
 std::string trimmed(const std::string& text) {
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return "";
@@ -54,10 +60,9 @@ std::string sbatch_submit(const std::string& sbatch, const std::vector<std::stri
   if (output.stopped)
     throw std::runtime_error("sbatch was ended by a stop request while it submitted " + script);
   if (output.timed_out)
-    throw std::runtime_error(
-        "sbatch did not answer in " + std::to_string(static_cast<int>(kSlurmCommandTimeoutS)) +
-        " s (is slurmctld reachable? `sinfo` tells); the job may have been submitted all the "
-        "same: `squeue --me` lists it");
+    throw std::runtime_error(no_answer("sbatch") +
+                             "; the job may have been submitted all the same: `squeue --me` "
+                             "lists it");
   if (output.exit_code != 0)
     throw std::runtime_error("sbatch refused " + script + ": " + message_of(output));
   try {
@@ -91,10 +96,7 @@ std::vector<QueuedJob> queued_jobs_of(const std::string& squeue,
                                       const std::vector<std::string>& scripts) {
   const ProgramOutput output =
       run_program({squeue, "--me", "--noheader", "--format=%i|%T|%o"}, kSlurmCommandTimeoutS);
-  if (output.timed_out)
-    throw std::runtime_error("squeue did not answer in " +
-                             std::to_string(static_cast<int>(kSlurmCommandTimeoutS)) +
-                             " s (is slurmctld reachable? `sinfo` tells)");
+  if (output.timed_out) throw std::runtime_error(no_answer("squeue"));
   if (output.exit_code != 0) throw std::runtime_error("squeue failed: " + message_of(output));
   if (output.out.size() >= kMaxProgramOutputBytes)
     throw std::runtime_error("squeue --me listed more than " +

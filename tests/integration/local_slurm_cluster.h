@@ -28,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/sweep/run_program.h"
 #include "tests/test_support.h"
 
 extern char** environ;
@@ -36,14 +37,11 @@ namespace vtr::test {
 
 // The absolute path of program `name` on PATH or in the sbin directories ("" if none).
 inline std::string find_program(const std::string& name) {
-  std::string dirs = ::getenv("PATH") != nullptr ? ::getenv("PATH") : "";
-  dirs += ":/usr/sbin:/usr/local/sbin:/sbin";
-  std::stringstream in(dirs);
-  for (std::string dir; std::getline(in, dir, ':');) {
-    if (dir.empty()) continue;
-    const std::string path = dir + "/" + name;
-    if (::access(path.c_str(), X_OK) == 0) return path;
-  }
+  const std::string on_path = find_on_path(name);
+  if (!on_path.empty()) return on_path;
+  for (const char* dir : {"/usr/sbin", "/usr/local/sbin", "/sbin"})
+    if (::access((std::string(dir) + "/" + name).c_str(), X_OK) == 0)
+      return std::string(dir) + "/" + name;
   return "";
 }
 
